@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import datetime as dt
-import hashlib
 from pathlib import Path
 
 from app.commands.common import add_study_arguments
@@ -35,33 +34,11 @@ def parse_selection(text: str) -> tuple[str, tuple[str, str]]:
     return axis.strip(), (pds.strip(), transmission.strip())
 
 
-def shown_path(path: Path) -> str:
-    """The path relative to the working directory when it lies below it, else as given."""
-    try:
-        return str(path.resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)
-
-
-def input_files(cycle_path: Path, catalog_path: Path):
-    """The files the study read, with their SHA-256: the cycle (and its CSV), the catalogue."""
-    from app.model.files import load_yaml
-    from app.plots.report import InputFile
-
-    files = [("cycle", cycle_path)]
-    if cycle_path.suffix.lower() in (".yaml", ".yml"):
-        doc = load_yaml(cycle_path)
-        if isinstance(doc, dict) and isinstance(doc.get("data"), str):
-            files.append(("cycle data", cycle_path.parent / doc["data"]))
-    files.append(("catalogue", catalog_path))
-    return tuple(InputFile(role, shown_path(path), hashlib.sha256(path.read_bytes()).hexdigest())
-                 for role, path in files)
-
-
 def run(args: argparse.Namespace) -> int:
     from app.commands.common import load_sizing
     from app.defaults import DEFAULT_CATALOG, DEFAULT_CYCLE
     from app.figures.report import write_report
+    from app.model.inputs import input_files
     from app.plots.report import report_document
 
     if args.output.suffix.lower() != ".pdf":

@@ -25,17 +25,8 @@ def add_parser(subparsers) -> None:
     p.set_defaults(run=run)
 
 
-def default_cycles() -> tuple[list, int]:
-    """The default cycle's payload family (delta-payload-0/2/4kg), and the default's place in it."""
-    from app.defaults import DEFAULT_CYCLE
-    from app.tui.session import sibling_variants
-
-    family = sibling_variants(DEFAULT_CYCLE) if DEFAULT_CYCLE.exists() else [DEFAULT_CYCLE]
-    return family, family.index(DEFAULT_CYCLE) if DEFAULT_CYCLE in family else 0
-
-
 def run(args: argparse.Namespace) -> int:
-    from app.defaults import DEFAULT_CATALOG
+    from app.defaults import DEFAULT_CATALOG, default_cycles
     from app.tui.app import KaplaneApp
 
     cycles, start = (args.cycle, 0) if args.cycle else default_cycles()

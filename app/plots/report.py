@@ -8,7 +8,6 @@ Numbers come from the engine (`size_study`, `best_pairs`, `PairTable`, `first_re
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Mapping
 
 import numpy as np
@@ -18,6 +17,7 @@ from app.engine.details import pair_details
 from app.engine.evaluate import RPM
 from app.engine.sensitivity import PAYLOAD_COLUMN, headroom
 from app.engine.study import Sizing, best_pairs, first_rejection
+from app.model.inputs import InputFile
 from app.plots.choice import pick_axes, pick_pair
 from app.plots.document import Document, Items, Paragraph, Section, Table
 from app.plots.ka import ka_figure, ka_overview
@@ -67,15 +67,6 @@ ASSUMPTIONS = (
     "catalogue gives it). Gearbox limits (E4), torque-speed envelopes (E3) and drive I²t or "
     "thermal windows (E8) are checked where the catalogue gives them.",
 )
-
-
-@dataclass(frozen=True)
-class InputFile:
-    """An input of the study as the report names it: role, path as given, SHA-256 of its bytes."""
-
-    role: str
-    path: str
-    sha256: str
 
 
 def fmt(value: float, digits: int = 2) -> str:

@@ -70,9 +70,8 @@ def report_inputs(session):
     with the hash of the text it would save."""
     import hashlib
 
-    from app.commands.report import input_files
     from app.model.catalog_edit import dump_document
-    from app.plots.report import InputFile
+    from app.model.inputs import InputFile, input_files
 
     editor = session.editor
     files = input_files(session.variant.path, editor.path)

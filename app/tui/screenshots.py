@@ -48,8 +48,7 @@ def write_trace_of_row(app, path: Path) -> Path:
 
 async def shoot(stem: str, size: tuple[int, int], keys: tuple[str, ...], row: str,
                 svg_dir: Path) -> Path:
-    from app.commands.tui import default_cycles
-    from app.defaults import DEFAULT_CATALOG
+    from app.defaults import DEFAULT_CATALOG, default_cycles
     from app.tui.app import KaplaneApp
     from app.tui.screens.triage import TriageScreen
     from app.tui.widgets.sheet import Sheet

@@ -8,7 +8,6 @@ cached results, and `sizing()` asks the engine again. Nothing here computes a si
 from __future__ import annotations
 
 import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,16 +32,6 @@ class Variant:
     @property
     def label(self) -> str:
         return self.cycle.name or self.path.stem
-
-
-def sibling_variants(path: Path) -> list[Path]:
-    """Cycle files beside `path` that differ only in a payload number (delta-payload-0kg …)."""
-    match = re.search(r"(\d+(?:\.\d+)?)kg", path.stem)
-    if not match:
-        return [path]
-    pattern = re.escape(path.stem[: match.start()]) + r"\d+(?:\.\d+)?kg" + re.escape(path.stem[match.end():])
-    found = [p for p in path.parent.glob(f"*{path.suffix}") if re.fullmatch(pattern, p.stem)]
-    return sorted(found or [path], key=lambda p: float(re.search(r"(\d+(?:\.\d+)?)kg", p.stem)[1]))
 
 
 class Session:

@@ -7,7 +7,7 @@ import pytest
 
 from app import PROJECT_ROOT
 from app.cli import main
-from app.commands.tui import default_cycles
+from app.defaults import default_cycles
 
 CATALOG = PROJECT_ROOT / "catalogs" / "paper.yaml"
 CYCLE = PROJECT_ROOT / "cycles" / "delta-payload-4kg.yaml"

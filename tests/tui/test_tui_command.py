@@ -2,9 +2,7 @@
 default study is the delta robot's payload family, opened on the 4 kg cycle."""
 
 from app import cli
-from app.commands.tui import default_cycles
-from app.defaults import DEFAULT_CYCLE
-from app.tui.session import sibling_variants
+from app.defaults import DEFAULT_CYCLE, default_cycles, sibling_variants
 
 
 def test_bare_kaplane_is_the_tui_and_its_options_parse():
@@ -29,3 +27,16 @@ def test_default_study_starts_on_the_default_cycle():
     assert cycles[start] == DEFAULT_CYCLE
     if DEFAULT_CYCLE.exists():
         assert [p.name for p in cycles] == [f"delta-payload-{m}kg.yaml" for m in (0, 2, 4)]
+
+
+def test_the_app_does_not_import_the_command_line():
+    import ast
+
+    from app import PROJECT_ROOT
+
+    for path in (PROJECT_ROOT / "app" / "tui").rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            names = [node.module or ""] if isinstance(node, ast.ImportFrom) else \
+                [a.name for a in node.names] if isinstance(node, ast.Import) else []
+            assert not any(n == "app.commands" or n.startswith(("app.commands.", "app.cli"))
+                           for n in names), f"{path.name} imports {names}"
