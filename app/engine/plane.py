@@ -101,9 +101,9 @@ class Optima:
 def optima(stats: CycleStats) -> Optima:
     """K_opt,ube, A_m,ube min (25)-(26); K_opt,rms, A_m,rms min (28)-(29); exact peak minimum."""
     w = stats.omega_l_peak
-    with np.errstate(divide="ignore", invalid="ignore"):
-        k_ube = w * np.sqrt(stats.tau_l_peak / stats.alpha_l_peak)
-        k_rms = w * np.sqrt(stats.tau_l_rms / stats.alpha_l_rms)
+    with np.errstate(divide="ignore", invalid="ignore"):  # no acceleration: K_opt = ∞
+        k_ube = w * np.sqrt(np.float64(stats.tau_l_peak) / stats.alpha_l_peak)
+        k_rms = w * np.sqrt(np.float64(stats.tau_l_rms) / stats.alpha_l_rms)
     k_peak, a_peak = _envelope_minimum(stats.hull, w)
     return Optima(
         k_opt_ube=float(k_ube),
@@ -125,8 +125,8 @@ def _envelope_minimum(hull: Envelope, w: float) -> tuple[float, float]:
     candidates.append(x_star[inside])
     x = np.concatenate(candidates)
     x = x[np.isfinite(x) & (x > 0)]
-    if x.size == 0:
-        return float("nan"), float("nan")
+    if x.size == 0:  # no acceleration: E(x²)/x = τ_peak/x falls towards 0 as K → ∞
+        return (float("inf"), 0.0) if hull.b[-1] == 0 else (float("nan"), float("nan"))
     values = hull(x * x) / x
     best = int(np.argmin(values))
     return float(w * x[best]), float(values[best])

@@ -99,6 +99,22 @@ TRANSMISSION_FIELDS = {"id", "name", "ratio", "J_t", "efficiency", "efficiency_r
                        "T2max", "T2N", "n1max", "n1N", "price", "notes", "source"}
 
 
+#: The span of nonzero SI magnitudes a catalogue value may have, per kind: wide enough for any
+#: real part, narrow enough that no square or product in the engine overflows (1e300 would).
+MAGNITUDES = {"inertia": (1e-12, 1e6), "speed": (1e-6, 1e7), "torque": (1e-9, 1e9),
+              "ratio": (1e-6, 1e6), "time": (1e-9, 1e9), "voltage": (1e-3, 1e7),
+              "price": (1e-6, 1e12)}
+
+
+def _in_range(origin: str, where: str, value: float, kind: str, shown: Any) -> float:
+    """`value` (SI) when zero or within the kind's `MAGNITUDES`, else a `KaplaneError`."""
+    low, high = MAGNITUDES[kind]
+    if value != 0 and not low <= abs(value) <= high:
+        raise KaplaneError(origin, where, f"{article(kind)} {kind} between {low:g} and {high:g} "
+                           "in SI units", shorten(shown))
+    return value
+
+
 class _Entry:
     """Reads the fields of one catalogue entry, naming `file: list[i].field` in every error."""
 
@@ -128,7 +144,9 @@ class _Entry:
                 raise KaplaneError(self.origin, f"{self.where}.{key}",
                                    f"{article(kind)} {kind} (required)", "nothing")
             return None
-        return to_si(value, kind, self.origin, f"{self.where}.{key}", **checks)
+        where = f"{self.where}.{key}"
+        return _in_range(self.origin, where, to_si(value, kind, self.origin, where, **checks),
+                         kind, value)
 
 
 def _text(origin: str, where: str, value: Any) -> str | None:
@@ -154,10 +172,11 @@ def _pds(origin: str, i: int, data: Any) -> Pds:
             if not isinstance(point, list) or len(point) != 2:
                 raise KaplaneError(origin, f"pds[{i}].torque_speed[{k}]",
                                    "a [speed, peak torque] pair", shorten(point))
-            pts.append((to_si(point[0], "speed", origin, f"pds[{i}].torque_speed[{k}][0]",
-                              nonnegative=True),
-                        to_si(point[1], "torque", origin, f"pds[{i}].torque_speed[{k}][1]",
-                              nonnegative=True)))
+            pts.append(tuple(
+                _in_range(origin, where, to_si(value, kind, origin, where, nonnegative=True),
+                          kind, value)
+                for j, (kind, value) in enumerate((("speed", point[0]), ("torque", point[1])))
+                for where in (f"pds[{i}].torque_speed[{k}][{j}]",)))
         if any(b[0] <= a[0] for a, b in zip(pts, pts[1:])):
             raise KaplaneError(origin, f"pds[{i}].torque_speed", "speeds in increasing order")
         torque_speed = tuple(pts)

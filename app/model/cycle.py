@@ -26,6 +26,9 @@ KNOWN = ("omega", "alpha", "tau", "tau_static")
 MIN_SAMPLES = 4
 #: alpha may disagree with d(omega)/dt by this fraction of its peak before a warning.
 ALPHA_TOLERANCE = 0.05
+#: Largest magnitude of a cycle value in SI: far above any machine (1e9 rad/s, N·m, s), far below
+#: where the engine's squares and products would overflow.
+MAX_MAGNITUDE = 1e9
 #: SI units of the known columns, for manifests that state other units.
 COLUMN_KINDS = {"omega": "speed", "alpha": "acceleration", "tau": "torque", "tau_static": "torque"}
 
@@ -190,6 +193,9 @@ def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,
                                "columns " + ", ".join(f"{axis}.{q}" for q in REQUIRED),
                                "no " + ", ".join(f"{axis}.{q}" for q in missing))
         omega, tau = cols["omega"], cols["tau"]
+        if not np.any(omega):  # the K–A plane scales by ω_peak
+            raise KaplaneError(origin, f"column {axis}.omega",
+                               "a speed that is not zero in every sample", "zero throughout")
         if "alpha" in cols:
             alpha = cols["alpha"]
             scale = max(float(np.max(np.abs(alpha))), 1e-12)
@@ -203,9 +209,10 @@ def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,
         else:
             with np.errstate(over="ignore", invalid="ignore"):
                 alpha = periodic_derivative(t, omega, period)
-            if not np.all(np.isfinite(alpha)):
+            if not np.all(np.abs(alpha) <= MAX_MAGNITUDE):
                 raise KaplaneError(origin, f"column {axis}.omega", "speeds and time steps whose "
-                                   "derivative alpha is a finite number", "an overflow")
+                                   f"derivative alpha is at most {MAX_MAGNITUDE:g} rad/s²",
+                                   "a larger one")
             notes.append(f"{axis}: alpha derived from omega by periodic central differences")
         if not wraps:
             jump = abs(omega[-1] - omega[0])
@@ -230,11 +237,13 @@ class _Places:
 
 
 def _check_finite(origin: str, column: str, arr: np.ndarray, place: _Places) -> None:
-    """Refuse NaN and infinite values, naming the first one's line."""
-    bad = np.nonzero(~np.isfinite(arr))[0]
+    """Refuse NaN, infinite and absurdly large values, naming the first one's line."""
+    bad = np.nonzero(~(np.abs(arr) <= MAX_MAGNITUDE))[0]
     if bad.size:
-        raise KaplaneError(origin, f"{place(int(bad[0]))}, column {column}", "a finite number",
-                           str(arr[bad[0]]))
+        value = float(arr[bad[0]])
+        expected = ("a finite number" if not math.isfinite(value)
+                    else f"a number of magnitude at most {MAX_MAGNITUDE:g} (SI)")
+        raise KaplaneError(origin, f"{place(int(bad[0]))}, column {column}", expected, f"{value:g}")
 
 
 def read_csv_columns(path: Path, text: str | None = None) -> dict[str, np.ndarray]:

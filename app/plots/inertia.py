@@ -49,8 +49,10 @@ def inertia_figure(sizing: Sizing, axes: tuple[str, ...] | None = None, pds_id: 
         if n:
             left, right = without_legend(left), without_legend(right)
         panels += [left, right]
-        share = float(np.max(np.abs(r.tau_amt)) / np.max(np.abs(a.axis.tau)))
-        notes.append(f"{a.name}: {pair}; peak |τ_amt| is {100 * share:.0f} % of peak |τ_l|"
+        peak_load = float(np.max(np.abs(a.axis.tau)))
+        share = (f"{100 * float(np.max(np.abs(r.tau_amt))) / peak_load:.0f} % of peak |τ_l|"
+                 if peak_load > 0 else "all of the torque (τ_l = 0)")
+        notes.append(f"{a.name}: {pair}; peak |τ_amt| is {share}"
                      + ("" if not pick.automatic else " (pair chosen by kaplane)"))
     return FigureSpec("Inertia torques of motor and transmission at the load shaft",
                       tuple(panels), rows=len(panels) // 2, cols=2, notes=tuple(notes))

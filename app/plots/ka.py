@@ -54,6 +54,7 @@ def arc(a: AxisSizing, lo: float, hi: float, which: str, label: str) -> tuple[Se
     """The feasibility arc: the curve `which` over [lo, hi] (empty when the interval is)."""
     if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
         return ()
+    lo = max(lo, hi * 1e-6)  # a load without torque is feasible down to K = 0: not on a log axis
     curves = driven_curves(a.stats, np.geomspace(lo, hi, ARC_POINTS))
     return (Series(curves.k, getattr(curves, which), label, "blue", width=3.5, key=f"arc.{which}"),)
 

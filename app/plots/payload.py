@@ -42,6 +42,10 @@ def payload_figure(cycles: Sequence[LoadCycle], axes: tuple[str, ...] | None = N
         ks = [o for s in stats for part in s if part is not None
               for o in (optima(part).k_opt_rms, optima(part).k_opt_peak)]
         ks = np.array([k for k in ks if np.isfinite(k) and k > 0])
+        if not ks.size:
+            raise KaplaneError(cycles[0].name, f"axis {name}", "a cycle with both torque and "
+                               "acceleration, whose curves have a finite optimum K to centre on",
+                               "none")
         k = np.geomspace(ks.min() / 8.0, ks.max() * 8.0, GRID_POINTS)
         row_series = []
         for cycle, (mixed, dynamic) in zip(cycles, stats):
