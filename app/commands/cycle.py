@@ -45,7 +45,8 @@ def add_parser(subparsers) -> None:
     urdf.add_argument("robot", help="the URDF file")
     path = urdf.add_mutually_exclusive_group(required=True)
     path.add_argument("--trajectory", metavar="CSV",
-                      help="joint positions: t and a column per joint (rad or m), closed period")
+                      help="joint positions: t and a column per joint (rad or m), closed period "
+                      "(docs/formats.md)")
     path.add_argument("--waypoints", metavar="YAML",
                       help="waypoints {q: [...], time: ...}, spline or rest-to-rest")
     urdf.add_argument("--payload", type=float, default=None, metavar="KG", help="payload mass")
@@ -60,7 +61,7 @@ def add_parser(subparsers) -> None:
     imp = kinds.add_parser("import", help="another program's CSV export, columns mapped onto a cycle")
     imp.add_argument("source", help="the exported CSV (any column names and units)")
     how = imp.add_mutually_exclusive_group(required=True)
-    how.add_argument("--map", metavar="YAML", help="the column mapping (see app/model/cycle_import.py)")
+    how.add_argument("--map", metavar="YAML", help="the column mapping (format: docs/formats.md)")
     how.add_argument("--col", action="append", metavar="TARGET=SOURCE[@UNIT]",
                      help="one mapped column, e.g. t=Time@ms or axis1.omega=n1@rpm (repeat)")
     imp.add_argument("--resample", type=float, default=None, metavar="HZ",
