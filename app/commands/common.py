@@ -39,6 +39,15 @@ def load_sizing(args: argparse.Namespace):
     return size_study(cycle, catalog, args.efficiency_mode)
 
 
+def check_range(value: float | None, option: str, low: float, high: float, what: str
+                ) -> float | None:
+    """An option's number when it lies in [low, high] (None stays None): argparse's `float`
+    takes "nan", "inf" and 1e300, which no option means."""
+    if value is not None and not low <= value <= high:
+        raise KaplaneError(option, None, f"{what} from {low:g} to {high:g}", f"{value:g}")
+    return value
+
+
 def add_trace_arguments(parser: argparse.ArgumentParser) -> None:
     """--kt, --column, --unit: how to read a measured trace whose columns are not kaplane's."""
     parser.add_argument("--kt", action="append", default=[], metavar="[AXIS=]N*m/A",

@@ -65,7 +65,8 @@ def add_parser(subparsers) -> None:
     how.add_argument("--col", action="append", metavar="TARGET=SOURCE[@UNIT]",
                      help="one mapped column, e.g. t=Time@ms or axis1.omega=n1@rpm (repeat)")
     imp.add_argument("--resample", type=float, default=None, metavar="HZ",
-                     help="interpolate onto a uniform grid at this rate")
+                     help="interpolate onto a uniform grid at this rate, Hz (at most "
+                          "2,000,000 samples)")
     imp.add_argument("--period", type=float, default=None, metavar="S",
                      help="the cycle period, s, when longer than the samples' span")
     imp.add_argument("-o", "--output", required=True, metavar="CSV", help="the cycle file to write")
@@ -169,6 +170,9 @@ def run_urdf(args: argparse.Namespace) -> int:
 
 
 def run_import(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from app.commands.common import check_range
     from app.model.cycle_import import ImportMap, import_cycle, load_import_map, parse_column_option
 
     if args.map:
@@ -182,6 +186,10 @@ def run_import(args: argparse.Namespace) -> int:
                                f"{len(times)}")
         mapping = ImportMap(times[0], tuple(c for c in cols if c.target != "t"), origin="--col")
         words = [w for text in args.col for w in ("--col", text)]
+    check_range(args.resample, "--resample", 1e-6, 1e9, "a rate in Hz")
+    check_range(args.period, "--period", 1e-6, 1e9, "a period in s")
+    if args.resample is not None:
+        mapping = replace(mapping, resample_origin="--resample")
     mapping = _override(mapping, "resample", args.resample, "--resample", words)
     mapping = _override(mapping, "period", args.period, "--period", words)
     command = _command("import", _display(Path(args.source)), *words, args.output)

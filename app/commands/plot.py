@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from app.commands.common import add_study_arguments
+from app.commands.common import add_study_arguments, check_range
 
 KINDS = {
     "ka": "the K-A plane, RMS and peak panels (paper Figs 2, 17)",
@@ -16,6 +16,9 @@ KINDS = {
     "time": "time-domain validation |τ_m(t)|, ω_m(t) of the chosen pair (Fig. 23)",
     "cycle": "the load cycle: ω_l, α_l, τ_l per axis (Figs 10-13)",
 }
+#: The resolutions a PNG may ask for: from a thumbnail to print quality (a 1e6 dpi A4 figure
+#: would be terabytes).
+DPI_RANGE = (10.0, 600.0)
 #: The payload cycles of the paper's Figs 14-16, compared when no --cycles are given.
 PAYLOAD_CYCLES = ("delta-payload-0kg.yaml", "delta-payload-2kg.yaml", "delta-payload-4kg.yaml")
 
@@ -40,7 +43,7 @@ def add_parser(sub) -> None:
     p.add_argument("-o", "--output", type=Path, required=True, metavar="FILE",
                    help="output file; .png, .svg or .pdf")
     p.add_argument("--dpi", type=float, default=None, metavar="N",
-                   help="resolution of a PNG (default 150)")
+                   help="resolution of a PNG, 10 to 600 (default 150)")
     p.set_defaults(run=run)
 
 
@@ -96,7 +99,8 @@ def run(args: argparse.Namespace) -> int:
     from app.figures import style
     from app.figures.render import output_format, save
 
-    dpi = style.DEFAULT_DPI if args.dpi is None else args.dpi
+    dpi = style.DEFAULT_DPI if args.dpi is None else check_range(args.dpi, "--dpi", *DPI_RANGE,
+                                                                    "a resolution in dots per inch")
     output_format(args.output, dpi)  # a wrong extension fails before the study is sized
     spec = build_figure(args)
     path = save(spec, args.output, dpi=dpi)

@@ -5,10 +5,12 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from app.commands.common import load_inputs
+from app.commands.common import check_range, load_inputs
 from app.commands.diagnose import add_pair_arguments
 from app.model.errors import KaplaneError
 
+#: Most samples a synthetic trace may have (10 periods of a 4 s cycle at 4 kHz are 160,000).
+MAX_SAMPLES = 5_000_000
 #: Parameters without a neutral default, beyond each effect's nonlinear ones.
 REQUIRED = {"cogging": ("amplitude",), "delay": ("d",)}
 
@@ -67,6 +69,21 @@ def parse_effect(spec: str):
     return Hidden(eid, params, (axis,) if axis else None)
 
 
+def check_options(args: argparse.Namespace, period: float) -> None:
+    """The numeric options in their ranges, and a trace of at most `MAX_SAMPLES` samples."""
+    check_range(args.periods, "--periods", 1, 10_000, "a number of periods")
+    check_range(args.rate, "--rate", 1.0, 1e6, "a sample rate in Hz")
+    for option, value in (("--noise", args.noise), ("--speed-noise", args.speed_noise)):
+        check_range(value, option, 0.0, 1.0, "a share")
+    check_range(args.quantum, "--quantum", 0.0, 1e9, "a torque quantum in N*m")
+    check_range(args.offset, "--offset", -1e9, 1e9, "a time in s")
+    samples = args.periods * period * args.rate
+    if samples > MAX_SAMPLES:
+        raise KaplaneError("--periods/--rate", None, f"at most {MAX_SAMPLES:,} samples",
+                           f"{samples:.3g} ({args.periods} periods of {period:g} s at "
+                           f"{args.rate:g} Hz)")
+
+
 def run(args: argparse.Namespace) -> int:
     from app.diagnose.effects import EFFECTS
     from app.diagnose.study import pair_of
@@ -86,8 +103,7 @@ def run(args: argparse.Namespace) -> int:
             if name not in cycle.axis_names:
                 raise KaplaneError("--effect", h.effect, "an axis of the cycle (" +
                                    ", ".join(cycle.axis_names) + ")", f'"{name}"')
-    if args.periods < 1 or args.rate <= 0:
-        raise KaplaneError("--periods/--rate", None, "at least one period and a positive rate")
+    check_options(args, cycle.period)
     settings = SynthSettings(args.periods, args.rate, args.noise, args.quantum, args.speed_noise,
                              args.offset, args.seed, args.angle)
     trace = synthesize(cycle, pds, tr, hidden, settings, mode=args.efficiency_mode)

@@ -29,6 +29,9 @@ ALPHA_TOLERANCE = 0.05
 #: Largest magnitude of a cycle value in SI: far above any machine (1e9 rad/s, N·m, s), far below
 #: where the engine's squares and products would overflow.
 MAX_MAGNITUDE = 1e9
+#: First characters a spreadsheet reads as a formula: refused at the start of an axis name, which
+#: kaplane writes back into CSV headers.
+FORMULA_STARTS = ("=", "+", "-", "@")
 #: SI units of the known columns, for manifests that state other units.
 COLUMN_KINDS = {"omega": "speed", "alpha": "acceleration", "tau": "torque", "tau_static": "torque"}
 
@@ -176,6 +179,10 @@ def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,
         if not dot or not axis.strip() or not quantity.strip() or "." in quantity:
             raise KaplaneError(origin, f"column {shorten(key)}",
                                "a column named <axis>.<quantity>, e.g. axis1.omega")
+        if axis.lstrip().startswith(FORMULA_STARTS) or not str(key).isprintable():
+            raise KaplaneError(origin, f"column {shorten(key)}", "an axis name of printable "
+                               "characters not starting with " + " ".join(FORMULA_STARTS)
+                               + " (a spreadsheet would run it as a formula)")
         arr = np.asarray(values, dtype=float)
         if arr.shape != t.shape:
             raise KaplaneError(origin, f"column {key}", f"{len(t)} values", str(arr.size))

@@ -4,8 +4,8 @@ A mapping says which source column feeds which cycle column and in what unit:
 
     time: {column: "Time [ms]", unit: ms}
     period: "3.93 s"              # optional; else the span of the samples
-    resample: 1000                # optional, Hz (or a step like "1 ms"): linear interpolation
-                                  # onto a uniform grid
+    resample: 1000                # optional: a rate in Hz (1000, "1 kHz") or a step ("1 ms");
+                                  # linear interpolation onto a uniform grid
     axes:
       axis1:
         omega: {column: "Motor 1 speed", unit: rpm}
@@ -19,7 +19,7 @@ comments; times are shifted to start at 0.
 from __future__ import annotations
 
 import csv
-import io
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,10 +27,15 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from app.model.cycle import COLUMN_KINDS, LoadCycle, build_cycle
+from app.model.cycle import COLUMN_KINDS, MIN_SAMPLES, LoadCycle, build_cycle
 from app.model.errors import KaplaneError, shorten
 from app.model.files import load_yaml, read_text
 from app.model.units import to_si, unit_factor
+
+
+#: Most samples a resampled cycle may have (a 1 kHz grid over 2000 s): a bound on the memory a
+#: rate may ask for.
+MAX_RESAMPLED = 2_000_000
 
 
 @dataclass(frozen=True)
@@ -52,6 +57,7 @@ class ImportMap:
     period: float | None = None
     resample: float | None = None
     origin: str = "mapping"
+    resample_origin: str = ""  # the option that gave the rate, when not the mapping's field
 
 
 def read_foreign_csv(path: str | os.PathLike) -> dict[str, np.ndarray]:
@@ -65,7 +71,12 @@ def read_foreign_csv(path: str | os.PathLike) -> dict[str, np.ndarray]:
     head = lines[0][1]
     delimiter = max((";", "\t", ","), key=head.count)
     decimal_comma = delimiter != ","
-    rows = list(csv.reader(io.StringIO("\n".join(line for _, line in lines)), delimiter=delimiter))
+    rows = []
+    for number, line in lines:  # one record per line, so that an error names the editor's line
+        try:
+            rows.append(next(csv.reader([line], delimiter=delimiter)))
+        except csv.Error as exc:
+            raise KaplaneError(origin, f"line {number}", "delimited values", str(exc)) from None
     header = [h.strip() for h in rows[0]]
     data = np.empty((len(rows) - 1, len(header)))
     for i, row in enumerate(rows[1:]):
@@ -89,8 +100,10 @@ def _column_map(origin: str, where: str, target: str, spec: Any) -> ColumnMap:
         raise KaplaneError(origin, where, "{column: name, unit: ..., scale: ...} or a column name",
                            shorten(spec))
     scale = spec.get("scale", 1.0)
-    if isinstance(scale, bool) or not isinstance(scale, (int, float)):
-        raise KaplaneError(origin, f"{where}.scale", "a number like -1", shorten(scale))
+    if (isinstance(scale, bool) or not isinstance(scale, (int, float))
+            or not (math.isfinite(scale) and 1e-12 <= abs(scale) <= 1e12)):
+        raise KaplaneError(origin, f"{where}.scale", "a number like -1 (finite, of magnitude "
+                           "1e-12 to 1e12)", shorten(scale))
     return ColumnMap(target, str(spec["column"]), str(spec.get("unit") or ""), float(scale))
 
 
@@ -105,21 +118,36 @@ def import_map_from_document(doc: Any, origin: str) -> ImportMap:
     columns = []
     for axis, quantities in doc["axes"].items():
         if not isinstance(quantities, dict) or "." in str(axis):
-            raise KaplaneError(origin, f"axes.{axis}", "a mapping of quantity to column, with an "
-                               "axis name without dots", shorten(quantities))
+            raise KaplaneError(origin, f"axes.{shorten(axis)}", "a mapping of quantity to column, "
+                               "with an axis name without dots", shorten(quantities))
         for quantity, spec in quantities.items():
             columns.append(_column_map(origin, f"axes.{axis}.{quantity}", f"{axis}.{quantity}", spec))
     period = doc.get("period")
     rate = doc.get("resample")
-    if isinstance(rate, str):
-        rate = 1.0 / to_si(rate, "time", origin, "resample", positive=True)
-    elif rate is not None and (isinstance(rate, bool) or not isinstance(rate, (int, float))
-                               or rate <= 0):
-        raise KaplaneError(origin, "resample", 'a rate in Hz like 1000 or a step like "1 ms"',
-                           shorten(rate))
     return ImportMap(_column_map(origin, "time", "t", doc["time"]), tuple(columns),
                      None if period is None else to_si(period, "time", origin, "period", positive=True),
-                     None if rate is None else float(rate), origin)
+                     None if rate is None else resample_rate(rate, origin, "resample"), origin)
+
+
+def resample_rate(value: Any, origin: str, where: str) -> float:
+    """A resampling rate in Hz: a number (Hz), a frequency like "1 kHz" or a step like "1 ms"."""
+    expected = 'a rate in Hz like 1000 or "1 kHz", or a step like "1 ms"'
+    if isinstance(value, str):  # a bare number in it is Hz, as a YAML number is
+        try:
+            return to_si(value, "frequency", origin, where, positive=True)
+        except KaplaneError:
+            pass
+        try:
+            return 1.0 / to_si(value, "time", origin, where, positive=True)
+        except KaplaneError:
+            raise KaplaneError(origin, where, expected, shorten(value)) from None
+    try:
+        rate = float(value) if not isinstance(value, bool) else math.nan
+    except (TypeError, ValueError):
+        rate = math.nan
+    if not (math.isfinite(rate) and rate > 0):
+        raise KaplaneError(origin, where, expected, shorten(value))
+    return rate
 
 
 def load_import_map(path: str | os.PathLike) -> ImportMap:
@@ -162,8 +190,10 @@ def import_cycle(path: str | os.PathLike, mapping: ImportMap, name: str | None =
                             "mapping": {c.target: {"column": c.column, "unit": c.unit or "SI",
                                                    "scale": c.scale}
                                         for c in (mapping.time, *mapping.columns)}}
-    if mapping.resample:
-        t, values = resample(t, values, mapping.resample, period)
+    if mapping.resample is not None:
+        where = ((mapping.resample_origin, None) if mapping.resample_origin
+                 else (mapping.origin, "resample"))
+        t, values = resample(t, values, mapping.resample, period, *where)
         meta["resampled"] = f"{mapping.resample:g} Hz, linear interpolation"
     return build_cycle(name or Path(origin).stem, t, values, period=period,
                        description=f"Imported from {Path(origin).name}", cycle_source=command,
@@ -171,17 +201,24 @@ def import_cycle(path: str | os.PathLike, mapping: ImportMap, name: str | None =
 
 
 def resample(t: np.ndarray, columns: Mapping[str, np.ndarray], rate: float,
-             period: float | None = None) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+             period: float | None = None, origin: str = "resample", where: str | None = None
+             ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Columns linearly interpolated onto t_k = k/rate within the samples (wrapping to the first
-    sample over the period's last interval when the period exceeds the span)."""
+    sample over the period's last interval when the period exceeds the span); a rate giving
+    fewer than `MIN_SAMPLES` or more than `MAX_RESAMPLED` samples is refused."""
     span = float(t[-1])
     wraps = period is not None and period > span * (1 + 1e-12)
+    end = period if wraps else span
+    count = end * rate
+    if not MIN_SAMPLES <= count + 1 <= MAX_RESAMPLED:
+        raise KaplaneError(origin, where, f"a rate giving {MIN_SAMPLES} to {MAX_RESAMPLED:,} "
+                           f"samples over the {end:g} s cycle", f"{rate:g} Hz ({count + 1:.3g} "
+                           "samples)")
     tt, cols = t, dict(columns)
     if wraps:
         tt = np.append(t, period)
         cols = {k: np.append(v, v[0]) for k, v in columns.items()}
-    end = period if wraps else span
-    n = int(np.floor(end * rate * (1 + 1e-12)))
+    n = int(np.floor(count * (1 + 1e-12)))
     grid = np.arange(n + 1) / rate
     if wraps and grid[-1] >= period * (1 - 1e-12):
         grid = grid[:-1]

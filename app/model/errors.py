@@ -23,7 +23,7 @@ class KaplaneError(Exception):
         if self.found is not None:
             text += f", found {self.found}"
         parts.append(text)
-        return ": ".join(parts)
+        return printable(": ".join(parts))
 
 
 _REPR = reprlib.Repr()
@@ -43,6 +43,15 @@ def shorten(value: object, limit: int = 60) -> str:
     else:
         text = _REPR.repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def printable(text: str) -> str:
+    """`text` with control characters (terminal escape sequences, newlines) shown as escapes, so
+    that user data printed to a terminal cannot drive it."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
+                   for c in text)
 
 
 def article(word: str) -> str:
