@@ -133,6 +133,6 @@ def print_tables(sizing: Sizing, axes: list[AxisSizing], ideal: bool, feasible_o
         if not table.feasible.any():
             console.print("[red]no feasible pair on this axis[/]")
         for p in range(len(table.pds_ids)):
-            why = first_rejection(sizing, a.name, p)
+            why = first_rejection(sizing, a.name, p, ideal)
             if why and not feasible_only:
                 console.print(f"  [dim]{table.pds_ids[p]}: {why}[/]")

@@ -195,8 +195,11 @@ def serves_every_axis(sizing: Sizing, ideal: bool = False) -> np.ndarray:
     return np.all([a.table(ideal).feasible.any(axis=1) for a in sizing.axes], axis=0)
 
 
-def first_rejection(sizing: Sizing, axis: str, p: int) -> str | None:
-    """Why a PDS is out on an axis, in the order the method rejects it; None if it has a pair."""
+def first_rejection(sizing: Sizing, axis: str, p: int, ideal: bool = False) -> str | None:
+    """Why a PDS is out on an axis, in the order the method rejects it; None if it has a pair
+    (among the ideal transmissions with `ideal`, else the catalogue's). A PDS whose interval holds
+    no feasible catalogue ratio is explained by its nearest miss: the pair with the largest
+    worst-case margin."""
     a = sizing.axis(axis)
     if a.pds.reject_rms[p]:
         return f"A_pds,rated {a.pds.a_pds_rated[p]:.1f} below the RMS minimum {a.optima.a_rms_min:.1f} (29)"
@@ -204,10 +207,13 @@ def first_rejection(sizing: Sizing, axis: str, p: int) -> str | None:
         return f"A_pds,max {a.pds.a_pds_max[p]:.1f} below the upper-bound minimum {a.optima.a_ube_min:.1f} (26)"
     if not a.pds.feasible[p]:
         return "empty feasibility interval (34)"
-    if not a.real.feasible[p].any():
-        reasons = (a.real.reasons(p, t) for t in range(len(a.real.transmission_ids)))
-        first = next((r[0] for r in reasons if r), None)  # the first pair that says why
-        return "no catalogue ratio is feasible" + (f": e.g. {first}" if first else "")
+    table = a.table(ideal)
+    if not table.feasible[p].any():
+        order = np.argsort(-np.nan_to_num(table.worst[p], nan=-np.inf), kind="stable")
+        misses = ((int(t), table.reasons(p, int(t))) for t in order)
+        t, why = next(((t, r) for t, r in misses if r), (None, ()))
+        return "no catalogue ratio is feasible" + (
+            f"; nearest miss {table.transmission_ids[t]}: {'; '.join(why)}" if why else "")
     return None
 
 
