@@ -8,7 +8,9 @@ from rich.table import Table
 from rich.text import Text
 
 from app.engine.evaluate import PairTable
+from app.engine.export import pair_order, pds_order
 from app.engine.study import AxisSizing, Sizing, first_rejection, ratios_inside
+from app.wording import figure, plural
 
 #: Margins below 1 fail; below TIGHT they are tight; above, comfortable.
 TIGHT = 1.2
@@ -16,6 +18,10 @@ TIGHT = 1.2
 SHORT = {"m_v": "speed", "m_tau_rated": "rms", "m_tau_peak": "peak", "m_tau_ube": "ube",
          "m_t2max": "T2max", "m_t2n": "T2N", "m_n1max": "n1max", "m_n1n": "n1N",
          "m_envelope": "T(n)", "m_i2t": "I²t", "m_thermal": "thermal"}
+
+
+#: One line under the header: what the codes in the output mean (docs/glossary.md has them all).
+CODES_KEY = "[dim](n): the paper's equation n; E1–E9: kaplane's own checks, in docs/glossary.md[/]"
 
 
 def margin_text(value: float) -> Text:
@@ -29,37 +35,36 @@ def margin_text(value: float) -> Text:
     return Text(f"{value:.2f} ", style="green")
 
 
-def _sort_key(table: PairTable, how: str):
-    keys = {
-        "margin": lambda p, t: -table.worst[p, t],
-        "size": lambda p, t: (table.tau_rated[p], table.ratio[t]),
-        "pds": lambda p, t: (p, table.ratio[t]),
-        "ratio": lambda p, t: (table.ratio[t], p),
-        "rms": lambda p, t: -table.m_tau_rated[p, t],
-        "peak": lambda p, t: -table.m_tau_peak[p, t],
-        "speed": lambda p, t: -table.m_v[p, t],
-    }
-    key = keys[how]
-    return lambda pt: (not table.feasible[pt], key(*pt))
+def axis_title(name: str) -> str:
+    """"axis z" for an axis named z, but "axis1" for one named axis1 (not "axis axis1")."""
+    return name if name.lower().startswith("axis") else f"axis {name}"
 
 
-def _pds_table(a: AxisSizing) -> Table:
-    tab = Table(title=f"axis {a.name}: PDS in the K–A plane (ideal ratios)", title_justify="left",
-                show_edge=False, pad_edge=False)
+def _pds_table(a: AxisSizing, rows: np.ndarray) -> Table:
+    """The PDS `rows` of an axis in the K–A plane, with the catalogue ratios inside each one's
+    ideal-ratio interval (or why there are none)."""
+    tab = Table(title=f"{axis_title(a.name)}: PDS in the K–A plane (ideal ratios)",
+                title_justify="left", show_edge=False, pad_edge=False)
     for col, just in (("PDS", "left"), ("K_max", "right"), ("A_rated", "right"),
                       ("A_max", "right"), ("i (paper)", "right"), ("i (exact)", "right"),
                       ("catalogue i", "left")):
         tab.add_column(col, justify=just)
     an = a.pds
-    for p, pid in enumerate(an.ids):
-        def span(lo, hi):
-            return "empty" if not np.isfinite(lo) else f"{lo:.1f}–{hi:.1f}"
+
+    def span(lo, hi):
+        return "empty" if not np.isfinite(lo) else f"{lo:.1f}–{hi:.1f}"
+
+    for p in map(int, rows):
+        pid = an.ids[p]
         inside = ratios_inside(a, p)
         why = first_rejection_short(a, p)
         tab.add_row(pid, f"{an.k_pds_max[p]:.2f}", f"{an.a_pds_rated[p]:.1f}",
                     f"{an.a_pds_max[p]:.1f}", span(an.ratio_min[p], an.ratio_max[p]),
                     span(an.ratio_min_exact[p], an.ratio_max_exact[p]),
                     ", ".join(f"{r:g}" for r in inside) if inside else Text(why, style="dim"))
+    if len(rows) < len(an.ids):
+        tab.caption = (f"{plural(len(an.ids) - len(rows), 'more PDS', 'more PDS')} (those with "
+                       "the best pairs are shown): --limit 0 shows all")
     return tab
 
 
@@ -77,18 +82,16 @@ def _pair_table(sizing: Sizing, a: AxisSizing, ideal: bool, feasible_only: bool,
                 limit: int, narrow: bool = False) -> Table:
     table = a.table(ideal)
     kind = "ideal transmissions" if ideal else f"catalogue transmissions, {sizing.mode} efficiency"
-    tab = Table(title=f"axis {a.name}: pairs ({kind})", title_justify="left", show_edge=False,
+    tab = Table(title=f"{axis_title(a.name)}: pairs ({kind})", title_justify="left", show_edge=False,
                 pad_edge=False, collapse_padding=narrow)
     for col in ("PDS", "gear", "i", "K_m", "M_v", "M_τrat", "M_τpk", "M_τube", "gearbox", "verdict"):
         # ids and verdicts fold onto a second line in a narrow terminal: never cut an id short
         tab.add_column(col, justify="left" if col in ("PDS", "gear", "verdict") else "right",
                        overflow="fold" if col in ("PDS", "gear", "verdict") else "ellipsis",
                        no_wrap=col not in ("PDS", "gear", "verdict"))
-    pairs = [(p, t) for p in range(len(table.pds_ids)) for t in range(len(table.transmission_ids))
-             if table.feasible[p, t] or not feasible_only]
-    pairs.sort(key=_sort_key(table, sort))
-    shown = pairs if limit <= 0 else pairs[:limit]
-    for p, t in shown:
+    ps, ts = pair_order(table, feasible_only, sort)
+    shown = len(ps) if limit <= 0 else min(limit, len(ps))
+    for p, t in zip(ps[:shown].tolist(), ts[:shown].tolist()):
         gear = min((table.m_t2max[p, t], table.m_t2n[p, t], table.m_n1max[p, t], table.m_n1n[p, t]),
                    key=lambda v: v if np.isfinite(v) else np.inf)
         if table.feasible[p, t]:
@@ -101,8 +104,8 @@ def _pair_table(sizing: Sizing, a: AxisSizing, ideal: bool, feasible_only: bool,
                     f"{table.k_m[p, t]:.2f}", margin_text(table.m_v[p, t]),
                     margin_text(table.m_tau_rated[p, t]), margin_text(table.m_tau_peak[p, t]),
                     margin_text(table.m_tau_ube[p, t]), margin_text(gear), verdict)
-    if len(shown) < len(pairs):
-        tab.caption = f"{len(pairs) - len(shown)} more pairs: --limit 0 shows all"
+    if shown < len(ps):
+        tab.caption = f"{plural(len(ps) - shown, 'more pair')}: --limit 0 shows all"
     return tab
 
 
@@ -111,28 +114,31 @@ def print_tables(sizing: Sizing, axes: list[AxisSizing], ideal: bool, feasible_o
     """Header, then per axis the PDS intervals and the pairs; the reasons of the best failures."""
     console = console or Console()
     cycle, catalog = sizing.cycle, sizing.catalog
-    console.print(f"[bold]kaplane size[/]  cycle [cyan]{cycle.name}[/] ({len(cycle.axes)} axes, "
-                  f"T_c = {cycle.period:.3f} s)  catalogue [cyan]{catalog.name}[/] "
-                  f"({len(catalog.pds)} PDS, {len(catalog.transmissions)} transmissions)  "
+    console.print(f"[bold]kaplane size[/]  cycle [cyan]{cycle.name}[/] "
+                  f"({plural(len(cycle.axes), 'axis', 'axes')}, T_c = {cycle.period:.3f} s)  "
+                  f"catalogue [cyan]{catalog.name}[/] ({plural(len(catalog.pds), 'PDS', 'PDS')}, "
+                  f"{plural(len(catalog.transmissions), 'transmission')})  "
                   f"efficiency: {sizing.mode}")
     for note in cycle.notes:
         console.print(f"[yellow]note:[/] {note}")
     console.print(f"margins: [red]✗ < 1 fails[/], [yellow]! < {TIGHT} tight[/], "
                   f"[green]≥ {TIGHT} comfortable[/]; gearbox = worst of T2max, T2N, n1max, n1N")
+    console.print(CODES_KEY)
     for a in axes:
         s = a.stats
         console.print()
-        console.print(f"[bold]axis {a.name}[/]: ω_peak {s.omega_l_peak:.3g} rad/s, τ_peak "
-                      f"{s.tau_l_peak:.3g} N·m, τ_rms {s.tau_l_rms:.3g} N·m, α_peak "
-                      f"{s.alpha_l_peak:.3g} rad/s², α_rms {s.alpha_l_rms:.3g} rad/s², L̄ "
-                      f"{s.l_bar:.3g} N·m/s²")
-        console.print(_pds_table(a))
+        console.print(f"[bold]{axis_title(a.name)}[/]: ω_peak {figure(s.omega_l_peak)} rad/s, "
+                      f"τ_peak {figure(s.tau_l_peak)} N·m, τ_rms {figure(s.tau_l_rms)} N·m, "
+                      f"α_peak {figure(s.alpha_l_peak)} rad/s², α_rms {figure(s.alpha_l_rms)} "
+                      f"rad/s², L̄ {figure(s.l_bar)} N·m/s²")
+        table = a.table(ideal)
+        rows = pds_order(table, limit)
+        console.print(_pds_table(a, rows))
         console.print(_pair_table(sizing, a, ideal, feasible_only, sort, limit,
                                   narrow=console.width < 100))
-        table = a.table(ideal)
         if not table.feasible.any():
             console.print("[red]no feasible pair on this axis[/]")
-        for p in range(len(table.pds_ids)):
+        for p in map(int, rows):
             why = first_rejection(sizing, a.name, p, ideal)
             if why and not feasible_only:
                 console.print(f"  [dim]{table.pds_ids[p]}: {why}[/]")

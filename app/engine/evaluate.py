@@ -23,6 +23,7 @@ from app.engine.stats import CycleStats
 from app.engine.timedomain import Coupling, EfficiencyMode, reduced_load_torque
 from app.model.catalog import Transmission
 from app.model.cycle import AxisCycle
+from app.wording import figure
 
 RPM = 60.0 / (2.0 * np.pi)
 
@@ -161,10 +162,10 @@ class PairTable:
                 out.append(f"{what} (margin {margin:.2f})")
                 continue
             need, limit = self._need_and_limit(key, p, t)
-            text = (f"{what} {need:.3g} {unit} exceeds {limit_name} {limit:.3g} {unit} "
+            text = (f"{what} {figure(need)} {unit} exceeds {limit_name} {figure(limit)} {unit} "
                     f"(margin {margin:.2f})")
             if key == "m_tau_ube":
-                text += f"; the exact peak {self.tau_m_peak[p, t]:.3g} N·m fits (E1)"
+                text += f"; the exact peak {figure(self.tau_m_peak[p, t])} N·m fits (E1)"
             out.append(text)
         return tuple(out)
 

@@ -54,16 +54,69 @@ def pair_document(table: PairTable, p: int, t: int) -> dict[str, Any]:
     return doc
 
 
-def pair_order(table: PairTable, feasible_only: bool) -> list[tuple[int, int]]:
-    """Pairs with feasible ones first, each group by worst margin, largest first."""
+#: Orders of the pairs within the feasible and the infeasible ones (`kaplane size --sort`):
+#: margin = worst margin, largest first; size = smallest PDS (rated torque), then smallest
+#: ratio; pds = catalogue order of the PDS, then ratio; ratio = ratio, then PDS; rms, peak,
+#: speed = that margin, largest first.
+SORTS = ("margin", "size", "pds", "ratio", "rms", "peak", "speed")
+
+
+def pair_order(table: PairTable, feasible_only: bool = False,
+               sort: str = "margin") -> tuple[np.ndarray, np.ndarray]:
+    """(p, t) of the pairs, feasible ones first, each group in the order `sort` names (SORTS);
+    ties keep the catalogue order (PDS, then transmission)."""
     p, t = np.nonzero(table.feasible if feasible_only else np.ones_like(table.feasible))
-    order = np.lexsort((-table.worst[p, t], ~table.feasible[p, t]))
-    return [(int(p[k]), int(t[k])) for k in order]
+    ratio, size = table.ratio[t], table.tau_rated[p]
+    keys = {"margin": (-table.worst[p, t],), "size": (size, ratio), "pds": (p, ratio),
+            "ratio": (ratio, p), "rms": (-table.m_tau_rated[p, t],),
+            "peak": (-table.m_tau_peak[p, t],), "speed": (-table.m_v[p, t],)}[sort]
+    order = np.lexsort((*reversed(keys), ~table.feasible[p, t]))
+    return p[order], t[order]
+
+
+def limiting_keys(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """`table.limiting` of many pairs at once: the key of each pair's smallest margin."""
+    stacked = np.stack([getattr(table, k)[p, t] for k in MARGIN_KEYS])
+    return np.asarray(MARGIN_KEYS)[np.argmin(np.where(np.isfinite(stacked), stacked, np.inf),
+                                             axis=0)]
+
+
+#: The columns of one pair in the streamed outputs (`size --format jsonl|csv`), in order.
+STREAM_KEYS = ("axis", "pds", "transmission", "ratio", "ideal", *PAIR_VALUES, *MARGIN_KEYS,
+               "matchable", "feasible", "feasible_exact", "worst", "limiting")
+
+
+def pair_columns(table: PairTable, p: np.ndarray, t: np.ndarray) -> dict[str, np.ndarray]:
+    """The pairs (p, t) of one table as columns keyed by `STREAM_KEYS`: what `pair_document`
+    gives of each pair but its reasons, for many pairs at once."""
+    cols: dict[str, np.ndarray] = {
+        "axis": np.full(len(p), table.axis, dtype=object),
+        "pds": np.asarray(table.pds_ids, dtype=object)[p],
+        "transmission": np.asarray(table.transmission_ids, dtype=object)[t],
+        "ratio": table.ratio[t], "ideal": np.full(len(p), table.ideal)}
+    cols.update({k: getattr(table, k)[p, t] for k in (*PAIR_VALUES, *MARGIN_KEYS, "matchable",
+                                                      "feasible", "feasible_exact", "worst")})
+    cols["limiting"] = limiting_keys(table, p, t)
+    return cols
+
+
+def pds_order(table: PairTable, limit: int = 0) -> np.ndarray:
+    """The PDS rows to show, at most `limit` (0: all, in catalogue order): when some must go,
+    those with a feasible pair first, each group by its best pair's worst margin."""
+    n = len(table.pds_ids)
+    if limit <= 0 or n <= limit:
+        return np.arange(n)
+    has = table.feasible.any(axis=1)
+    best = np.where(has, np.where(table.feasible, table.worst, -np.inf).max(axis=1),
+                    np.nanmax(np.where(np.isnan(table.worst), -np.inf, table.worst), axis=1))
+    return np.lexsort((-best, ~has))[:limit]
 
 
 def sizing_document(sizing: Sizing, axes: list[AxisSizing] | None = None, ideal: bool = False,
-                    feasible_only: bool = False) -> dict[str, Any]:
-    """The whole study: inputs, per axis its statistics, every PDS and every pair."""
+                    feasible_only: bool = False, sort: str = "margin",
+                    limit: int = 0) -> dict[str, Any]:
+    """The whole study: inputs, per axis its statistics, its PDS and its pairs in `sort` order;
+    at most `limit` of each per axis (0: all), chosen as `pds_order` and `pair_order` do."""
     axes = list(sizing.axes) if axes is None else axes
     cycle = sizing.cycle
     return {
@@ -75,12 +128,20 @@ def sizing_document(sizing: Sizing, axes: list[AxisSizing] | None = None, ideal:
         "catalog": {"name": sizing.catalog.name, "path": sizing.catalog.path,
                     "pds": len(sizing.catalog.pds),
                     "transmissions": len(sizing.catalog.transmissions)},
-        "axes": [{
-            "name": a.name,
-            "stats": {k: _f(getattr(a.stats, k)) for k in STAT_KEYS},
-            "optima": {k: _f(v) for k, v in a.optima.__dict__.items()},
-            "pds": [pds_document(a, p) for p in range(len(a.pds.ids))],
-            "pairs": [pair_document(a.table(ideal), p, t)
-                      for p, t in pair_order(a.table(ideal), feasible_only)],
-        } for a in axes],
+        "axes": [_axis_document(a, a.table(ideal), feasible_only, sort, limit) for a in axes],
+    }
+
+
+def _axis_document(a: AxisSizing, table: PairTable, feasible_only: bool, sort: str,
+                   limit: int) -> dict[str, Any]:
+    ps, ts = pair_order(table, feasible_only, sort)
+    shown = slice(None) if limit <= 0 else slice(limit)
+    return {
+        "name": a.name,
+        "stats": {k: _f(getattr(a.stats, k)) for k in STAT_KEYS},
+        "optima": {k: _f(v) for k, v in a.optima.__dict__.items()},
+        "pds_total": len(table.pds_ids),
+        "pds": [pds_document(a, int(p)) for p in pds_order(table, limit)],
+        "pairs_total": len(ps),
+        "pairs": [pair_document(table, int(p), int(t)) for p, t in zip(ps[shown], ts[shown])],
     }

@@ -27,7 +27,7 @@ def run_json(capsys, *args):
 
 @pytest.mark.parametrize("ideal", [False, True])
 def test_json_margins_are_the_time_domain_margins(capsys, ideal):
-    doc = run_json(capsys, "--cycle", str(CYCLE), "--catalog", str(CATALOG),
+    doc = run_json(capsys, "--cycle", str(CYCLE), "--catalog", str(CATALOG), "--limit", "0",
                    *(["--ideal"] if ideal else []))
     assert doc["efficiency_mode"] == "power-flow"
     cycle, catalog = load_cycle(CYCLE), load_catalog(CATALOG)
@@ -63,7 +63,7 @@ def test_json_paper_mode_and_axis_filter(capsys):
 def test_tables_fit_80_columns():
     out = subprocess.run([sys.executable, "-m", "app", "size"], capture_output=True, text=True,
                          env={"COLUMNS": "80", "PATH": ""}, cwd=PROJECT_ROOT, check=True).stdout
-    assert "axis axis1" in out and "PDS4" in out
+    assert "axis1: pairs" in out and "PDS4" in out
     assert max(len(line) for line in out.splitlines()) <= 80
 
 

@@ -1,0 +1,50 @@
+"""`kaplane size --format jsonl|csv`: every pair of every axis, one a line, written in chunks so
+that memory stays flat however large the catalogue (polars formats each chunk: shortest
+round-trip floats, as fast as the engine makes the pairs)."""
+
+from __future__ import annotations
+
+import io
+from typing import BinaryIO
+
+import numpy as np
+
+from app.engine.export import STREAM_KEYS, pair_columns, pair_order
+from app.engine.study import AxisSizing
+
+#: Pairs formatted at a time: large enough for polars to run at full speed, small enough that
+#: a chunk's columns stay a few tens of MB.
+CHUNK = 50_000
+
+
+def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_only: bool,
+                sort: str, fmt: str) -> None:
+    """Every pair of `axes`, axis by axis in `sort` order, as JSON Lines (`fmt` "jsonl") or CSV
+    with one header row ("csv"); a value that does not apply is null (JSON) or empty (CSV)."""
+    import polars as pl
+
+    header = fmt == "csv"
+    for a in axes:
+        table = a.table(ideal)
+        ps, ts = pair_order(table, feasible_only, sort)
+        for start in range(0, len(ps), CHUNK):
+            cols = pair_columns(table, ps[start:start + CHUNK], ts[start:start + CHUNK])
+            frame = pl.DataFrame({k: _finite_or_nan(cols[k]) for k in STREAM_KEYS},
+                                 nan_to_null=True)
+            buffer = io.BytesIO()
+            if fmt == "csv":
+                frame.write_csv(buffer, include_header=header)
+                header = False
+            else:
+                frame.write_ndjson(buffer)
+            out.write(buffer.getbuffer())
+    if header:  # nothing to write but the header: still a valid, empty CSV
+        out.write((",".join(STREAM_KEYS) + "\n").encode())
+    out.flush()
+
+
+def _finite_or_nan(values: np.ndarray) -> np.ndarray:
+    """Floats with ±inf as NaN (which the frame turns into null); anything else as it is."""
+    if values.dtype.kind != "f":
+        return values
+    return np.where(np.isfinite(values), values, np.nan)
