@@ -29,6 +29,7 @@ class Pds:
     voltage: float | None = None
     frame: str | None = None
     torque_speed: tuple[tuple[float, float], ...] | None = None
+    torque_speed_continuous: tuple[tuple[float, float], ...] | None = None
     thermal_time_constant: float | None = None
     peak_time_limit: float | None = None
     price: float | None = None
@@ -93,8 +94,8 @@ class Catalog:
 
 
 PDS_FIELDS = {"id", "name", "J_m", "omega_max", "tau_rated", "tau_max", "voltage", "frame",
-              "torque_speed", "thermal_time_constant", "peak_time_limit", "price", "notes",
-              "source"}
+              "torque_speed", "torque_speed_continuous", "thermal_time_constant",
+              "peak_time_limit", "price", "notes", "source"}
 TRANSMISSION_FIELDS = {"id", "name", "ratio", "J_t", "efficiency", "efficiency_reverse", "fits",
                        "T2max", "T2N", "n1max", "n1N", "price", "notes", "source"}
 
@@ -158,28 +159,29 @@ def _text(origin: str, where: str, value: Any) -> str | None:
     return str(value)
 
 
+def _curve(origin: str, where: str, curve: Any) -> tuple[tuple[float, float], ...] | None:
+    """A torque-speed curve: at least two [speed, torque] points, speeds increasing (None: absent)."""
+    if curve is None:
+        return None
+    if not isinstance(curve, list) or len(curve) < 2:
+        raise KaplaneError(origin, where, "a list of at least two [speed, torque] points",
+                           shorten(curve))
+    pts = []
+    for k, point in enumerate(curve):
+        if not isinstance(point, list) or len(point) != 2:
+            raise KaplaneError(origin, f"{where}[{k}]", "a [speed, torque] pair", shorten(point))
+        pts.append(tuple(
+            _in_range(origin, at, to_si(value, kind, origin, at, nonnegative=True), kind, value)
+            for j, (kind, value) in enumerate((("speed", point[0]), ("torque", point[1])))
+            for at in (f"{where}[{k}][{j}]",)))
+    if any(b[0] <= a[0] for a, b in zip(pts, pts[1:])):
+        raise KaplaneError(origin, where, "speeds in increasing order")
+    return tuple(pts)
+
+
 def _pds(origin: str, i: int, data: Any) -> Pds:
     e = _Entry(origin, f"pds[{i}]", data, PDS_FIELDS)
     pid = e.text("id", required=True)
-    curve = data.get("torque_speed")
-    torque_speed = None
-    if curve is not None:
-        if not isinstance(curve, list) or len(curve) < 2:
-            raise KaplaneError(origin, f"pds[{i}].torque_speed",
-                               "a list of at least two [speed, peak torque] points", shorten(curve))
-        pts = []
-        for k, point in enumerate(curve):
-            if not isinstance(point, list) or len(point) != 2:
-                raise KaplaneError(origin, f"pds[{i}].torque_speed[{k}]",
-                                   "a [speed, peak torque] pair", shorten(point))
-            pts.append(tuple(
-                _in_range(origin, where, to_si(value, kind, origin, where, nonnegative=True),
-                          kind, value)
-                for j, (kind, value) in enumerate((("speed", point[0]), ("torque", point[1])))
-                for where in (f"pds[{i}].torque_speed[{k}][{j}]",)))
-        if any(b[0] <= a[0] for a, b in zip(pts, pts[1:])):
-            raise KaplaneError(origin, f"pds[{i}].torque_speed", "speeds in increasing order")
-        torque_speed = tuple(pts)
     pds = Pds(
         id=pid,
         name=e.text("name") or pid,
@@ -189,7 +191,9 @@ def _pds(origin: str, i: int, data: Any) -> Pds:
         tau_max=e.number("tau_max", "torque", True, positive=True),
         voltage=e.number("voltage", "voltage", positive=True),
         frame=e.text("frame"),
-        torque_speed=torque_speed,
+        torque_speed=_curve(origin, f"pds[{i}].torque_speed", data.get("torque_speed")),
+        torque_speed_continuous=_curve(origin, f"pds[{i}].torque_speed_continuous",
+                                       data.get("torque_speed_continuous")),
         thermal_time_constant=e.number("thermal_time_constant", "time", positive=True),
         peak_time_limit=e.number("peak_time_limit", "time", positive=True),
         price=e.number("price", "price", nonnegative=True),

@@ -18,6 +18,10 @@ pds:
       - ["0 rpm", "4.46 N*m"]
       - ["3500 rpm", "4.46 N*m"]    # the corner: above it the peak torque falls
       - ["6000 rpm", "2.0 N*m"]
+    torque_speed_continuous:        # the S1 (continuous duty) curve, recorded with the peak one
+      - ["0 rpm", "1.4 N*m"]        # standstill torque
+      - ["3000 rpm", "1.27 N*m"]    # the rated point
+      - ["6000 rpm", "1.0 N*m"]
     thermal_time_constant: "18 min" # E8: the winding's heating time constant
     peak_time_limit: "3 s"          # E8: how long the drive gives tau_max (its I²t limit)
     price: 380
