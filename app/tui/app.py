@@ -83,8 +83,16 @@ class KaplaneApp(App):
                 tooltip="Open a cycle or catalogue file"),
         Binding("a", "add_entry", "Add entry", id="edit.add", show=False,
                 tooltip="Add a catalogue entry (a copy of the one under the cursor, new id)"),
-        Binding("y", "duplicate", "Duplicate entry", id="edit.duplicate", show=False),
-        Binding("D,delete", "delete_entry", "Delete entry", id="edit.delete", show=False),
+        Binding("A", "duplicate", "Duplicate entry", id="edit.duplicate", show=False,
+                tooltip="Duplicate the catalogue entry under the cursor (id-copy)"),
+        Binding("D,delete", "delete_entry", "Delete entry", id="edit.delete", show=False,
+                tooltip="Delete the catalogue entry under the cursor (asks first; u undoes)"),
+        Binding("y", "copy('cell')", "Copy cell", id="copy.cell", show=False,
+                tooltip="Copy the cell under the cursor (OSC 52, and exports/clipboard.txt)"),
+        Binding("Y", "copy('row')", "Copy row", id="copy.row", show=False,
+                tooltip="Copy the row under the cursor (headers and cells, tab-separated)"),
+        Binding("C", "copy('pair')", "Copy pair", id="copy.pair", show=False,
+                tooltip="Copy a summary of the selected pair (margins, verdict)"),
         Binding("ctrl+r,U", "redo", "Redo", id="edit.redo", show=False),
         Binding("r", "panels", "RMS/peak", id="view.panels", show=False,
                 tooltip="K–A panels side by side, or one at a time"),
@@ -210,6 +218,9 @@ class KaplaneApp(App):
         if self._require_session():
             if self.session.set_axis(index):
                 self.study_changed()
+                screen = self._study_screen()
+                if screen is not None:
+                    screen.show_axis(self.session.axis_name)
             else:
                 self.notify(f"The cycle has {len(self.session.axis_names)} axes.")
 
@@ -367,12 +378,59 @@ class KaplaneApp(App):
             self.apply_edit(self.session.editor.duplicate(target.section, target.index))
 
     def action_delete_entry(self) -> None:
+        """Delete the entry under the cursor after a yes; the cursor stays on the row it was on
+        (the next entry takes its place)."""
         from app.model.catalog_edit import DeleteEntry
+        from app.tui.widgets.sheet import Sheet
 
         screen = self._study_screen()
         target = screen.edit_target() if screen and self.session else None
-        if target is not None and self.apply_edit(DeleteEntry(target.section, target.index)):
-            self.notify("Entry deleted (u undoes).")
+        if target is None:
+            return
+        entry_id = self.session.editor.doc[target.section][target.index].get("id")
+        sheets = screen.query(Sheet)
+        row = sheets.first().cursor_row if sheets else 0
+
+        def answer(yes: bool | None) -> None:
+            if yes and self.apply_edit(DeleteEntry(target.section, target.index)):
+                if sheets:
+                    sheet = sheets.first()
+                    sheet.move_cursor(row=min(row, max(0, len(sheet.rows_model) - 1)),
+                                      animate=False)
+                self.notify(f"Deleted {entry_id} (u undoes).")
+        self.push_screen(ConfirmDialog(f"Delete {target.section} entry {entry_id}? (u undoes)",
+                                       "Delete", "Keep"), answer)
+
+    # --- copy -----------------------------------------------------------------------------
+    def action_copy(self, what: str) -> None:
+        """Copy a cell, a row or the selected pair's summary to the terminal's clipboard (OSC
+        52, which reaches the local clipboard over SSH) and to exports/clipboard.txt for
+        terminals that ignore OSC 52."""
+        from app.tui.clipboard import pair_summary
+        from app.tui.widgets.sheet import Sheet
+
+        screen = self._study_screen()
+        sheets = screen.query(Sheet) if screen else []
+        if what == "pair":
+            pair = screen.selected_pair() if screen and self.session else None
+            text = None if pair is None else pair_summary(self.session, *pair)
+        else:
+            sheet = sheets.first() if sheets else None
+            text = None if sheet is None else sheet.cell_text() if what == "cell" else sheet.row_text()
+        if text is None:
+            self.notify("Nothing to copy here.")
+            return
+        self.copy_to_clipboard(text)
+        path = Path.cwd() / "exports" / "clipboard.txt"
+        try:
+            from app.model.files import atomic_write
+
+            atomic_write(path, text + "\n")
+            where = f" (also in {path})"
+        except OSError:
+            where = ""
+        shown = text if len(text) <= 40 and "\n" not in text else f"{len(text.splitlines())} lines"
+        self.notify(f"Copied {what}: {shown}{where}", timeout=3)
 
     def action_undo(self) -> None:
         if self._require_session():

@@ -11,9 +11,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from app.tui.filter_expr import Expression
 
 #: Margin classes: below 1 fails; from 1 up to TIGHT is tight; TIGHT and above is comfortable.
 TIGHT = 1.2
@@ -32,13 +35,15 @@ class Cell(NamedTuple):
 
 @dataclass(frozen=True)
 class Column:
-    """A sheet column; `field` names the catalogue field it shows (editable) if any."""
+    """A sheet column; `field` names the catalogue field it shows (editable) if any; `frozen`
+    columns (the row's keys, first in the sheet) stay in view when the sheet scrolls right."""
 
     key: str
     label: str
     field: str | None = None
     section: str | None = None           # "pds" | "transmissions" for editable columns
     numeric: bool = True
+    frozen: bool = False
 
 
 @dataclass(frozen=True)
@@ -57,10 +62,23 @@ def margin_kind(m: float) -> str:
 
 
 def margin_cell(m: float) -> Cell:
+    """A margin with its glyph; "—" (a check that does not apply) sorts last either way."""
     kind = margin_kind(m)
     if kind == "none":
-        return Cell(math.inf, "—", "")
+        return Cell(math.nan, "—", "")
     return Cell(float(m), f"{MARGIN_GLYPHS[kind]} {m:.2f}", kind)
+
+
+def failing_cell(m: float) -> Cell:
+    """The worst margin of an infeasible PDS's best pair: always ✗, sorted by its value."""
+    if not math.isfinite(m):
+        return Cell(math.nan, "—", "")
+    return Cell(float(m), f"{MARGIN_GLYPHS['fail']} {m:.2f}", "fail")
+
+
+def plural(n: int | str, one: str, many: str | None = None) -> str:
+    """"1 pair", "2 pairs", "first 500 of 2000 pairs" (`many` where "s" will not do)."""
+    return f"{n} {one}" if str(n) == "1" else f"{n} {many or one + 's'}"
 
 
 def number_cell(v: float, fmt: str = ".4g") -> Cell:
@@ -78,7 +96,7 @@ def raw_cell(entry_raw: dict, field: str, si: float | None) -> Cell:
 # --- the triage sheet ---------------------------------------------------------------------
 
 def triage_columns(axis_names: tuple[str, ...]) -> list[Column]:
-    cols = [Column("pds", "PDS", numeric=False)]
+    cols = [Column("pds", "PDS", numeric=False, frozen=True)]
     for a in axis_names:
         cols += [Column(f"{a}.range", f"{a} i range", numeric=False),
                  Column(f"{a}.ratios", f"{a} ratios in", numeric=False),
@@ -109,7 +127,8 @@ TRIAGE_FIELDS = (("tau_rated", "tau_rated"), ("tau_max", "tau_max"), ("J_m", "j_
 
 def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) -> list[Row]:
     """One row per PDS: per axis the feasible ratio range (30)-(34), the catalogue ratios inside
-    it, the worst margin of the axis's best pair; whether it serves every axis (and every
+    it, the worst margin of the axis's best pair (of its best failing pair, with ✗, when none
+    is feasible: it says how far the PDS is); whether it serves every axis (and every
     cycle variant), and the first rejection reason. Arrays become lists first: a 2,000-entry
     catalogue is a Python loop over plain floats."""
     from app.engine.study import best_margins, first_rejection, ratio_spans, serves_every_axis
@@ -122,12 +141,17 @@ def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) ->
     names = [f"{r:g}" for r in spans[0][0]] if spans else []
     per_axis = []
     for a, (_, start, end) in zip(sizing.axes, spans):
-        lo, hi, worst = a.pds.ratio_min, a.pds.ratio_max, best_margins(a.table(ideal))
+        table = a.table(ideal)
+        best = best_margins(table)
+        served = ~np.isnan(best)
+        failing = np.max(np.where(np.isnan(table.worst), -np.inf, table.worst), axis=1,
+                         initial=-np.inf)
+        lo, hi, worst = a.pds.ratio_min, a.pds.ratio_max, np.where(served, best, failing)
         # NaN (never equal to itself) as -1 in the keys: ratios and margins are not negative
         keys = np.column_stack([np.where(np.isnan(v), -1.0, v) for v in (lo, hi, start, end,
-                                                                           worst)])
+                                                                           worst, served)])
         per_axis.append((a.name, lo.tolist(), hi.tolist(), start.tolist(), end.tolist(),
-                         worst.tolist(), [tuple(k) for k in keys.tolist()]))
+                         worst.tolist(), served.tolist(), [tuple(k) for k in keys.tolist()]))
     variants = None if every_variant is None else every_variant.tolist()
     context = (tuple(names), tuple(a.name for a in sizing.axes), variants is None)
     reusable = _LAST_TRIAGE.get(context, {})
@@ -146,7 +170,7 @@ def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) ->
         key = (p, pds.id, every[p], variant, why,
                *[str(pds.raw.get(f)) for f, _ in TRIAGE_FIELDS],
                *[getattr(pds, attr) for _, attr in TRIAGE_FIELDS],
-               *[axis[6][p] for axis in per_axis])
+               *[axis[7][p] for axis in per_axis])
         row = reusable.get(key)
         if row is None:
             row = _triage_row(p, pds, per_axis, inside, every[p], variant, why)
@@ -161,11 +185,11 @@ def _triage_row(p: int, pds, per_axis, inside, every: bool, variant: bool | None
                 why: str) -> Row:
     """The triage row of PDS `p` from the per-axis lists of `triage_rows`."""
     cells: dict[str, Cell] = {"pds": Cell(pds.id, pds.id)}
-    for name, lo, hi, start, end, worst, _ in per_axis:
+    for name, lo, hi, start, end, worst, served, _ in per_axis:
         cells[f"{name}.range"] = Cell(lo[p] if lo[p] == lo[p] else math.inf,
                                       ratio_range_text(lo[p], hi[p]))
         cells[f"{name}.ratios"] = Cell(end[p] - start[p], inside(start[p], end[p]))
-        cells[f"{name}.worst"] = margin_cell(worst[p])
+        cells[f"{name}.worst"] = (margin_cell if served[p] else failing_cell)(worst[p])
     cells["every"] = _yes_no(every)
     cells["variants"] = Cell(math.nan, "—") if variant is None else _yes_no(variant)
     for field, attr in TRIAGE_FIELDS:
@@ -190,9 +214,9 @@ def _yes_no(flag: bool) -> Cell:
 # --- the feasibility sheet ----------------------------------------------------------------
 
 FEASIBILITY_COLUMNS = [
-    Column("pds", "PDS", numeric=False),
-    Column("tr", "gearbox", numeric=False),
-    Column("ratio", "i_t", "ratio", "transmissions"),
+    Column("pds", "PDS", numeric=False, frozen=True),
+    Column("tr", "gearbox", numeric=False, frozen=True),
+    Column("ratio", "i_t", "ratio", "transmissions", frozen=True),
     Column("J_t", "J_t", "J_t", "transmissions"),
     Column("efficiency", "η", "efficiency", "transmissions"),
     Column("k_m", "K_m"),
@@ -258,13 +282,17 @@ def feasibility_rows(table, catalog, pds: int | None = None) -> list[Row]:
 
 @dataclass(frozen=True)
 class RowFilter:
-    """What the feasibility sheet shows: feasible pairs only, one PDS, a ratio range, a search."""
+    """What a sheet shows: feasible rows only, one PDS, a ratio range, a filter expression."""
 
     feasible_only: bool = False
     pds: str | None = None
     ratio_min: float | None = None
     ratio_max: float | None = None
-    search: str = ""
+    expression: Expression | None = None
+
+    def cleared(self) -> "RowFilter":
+        """No filter but the PDS a pairs sheet was opened on (what Esc leaves)."""
+        return RowFilter(pds=self.pds)
 
     def keep(self, row: Row) -> bool:
         if self.feasible_only and not row.feasible:
@@ -276,10 +304,7 @@ class RowFilter:
             return False
         if ratio is not None and self.ratio_max is not None and ratio > self.ratio_max:
             return False
-        if self.search:
-            needle = self.search.lower()
-            return any(needle in c.text.lower() for c in row.cells.values())
-        return True
+        return self.expression is None or self.expression.keep(row)
 
     def describe(self) -> str:
         parts = []
@@ -291,13 +316,14 @@ class RowFilter:
             lo = "" if self.ratio_min is None else f"{self.ratio_min:g}"
             hi = "" if self.ratio_max is None else f"{self.ratio_max:g}"
             parts.append(f"i_t {lo}…{hi}")
-        if self.search:
-            parts.append(f"search “{self.search}”")
-        return ", ".join(parts) or "all pairs"
+        if self.expression is not None:
+            parts.append(f"where {self.expression.text}")
+        return ", ".join(parts)
 
 
 def sort_rows(rows: list[Row], key: str, reverse: bool = False) -> list[Row]:
-    """Rows ordered by one column's values (numbers numerically, NaN last, text alphabetically)."""
+    """Rows ordered by one column's values (numbers numerically, NaN last, text alphabetically);
+    stable, so sorting by one column then another orders ties by the first."""
     def order(row: Row):
         v = row.cells[key].value
         if isinstance(v, str):

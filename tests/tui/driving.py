@@ -3,7 +3,10 @@ with wall-clock time, so on a loaded machine it can return before a key has been
 wait for the state a key leads to (`until`), never assume it after a pause."""
 
 import asyncio
+import io
 from time import monotonic
+
+from rich.console import Console
 
 from app.tui.app import KaplaneApp
 from app.tui.screens.triage import TriageScreen
@@ -21,6 +24,16 @@ async def until(pilot, predicate, timeout: float = TIMEOUT) -> bool:
         await pilot.pause(0.02)
     await pilot.pause()
     return True
+
+
+def screen_text(app) -> str:
+    """The composed screen as plain text, one line per terminal row."""
+    width, height = app.size
+    console = Console(width=width, height=height, file=io.StringIO(), force_terminal=True,
+                      color_system="truecolor", record=True, legacy_windows=False, safe_box=False)
+    console.print(app.screen._compositor.render_update(full=True,
+                                                       screen_stack=app._background_screens))
+    return console.export_text()
 
 
 def sheet_on(app, screen_type) -> Sheet | None:

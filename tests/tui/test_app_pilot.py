@@ -61,7 +61,7 @@ def test_sort_filter_and_search_in_the_pairs_sheet(study):
         await pilot.press("enter")
         assert await until(pilot, lambda: sheet_on(app, FeasibilityScreen))
         pairs = app.screen.query_one(Sheet)
-        await pilot.press("F")  # all PDS
+        await pilot.press("P")  # all PDS
         assert await until(pilot, lambda: len(pairs.rows_model) == 5 * 8)
 
         def m_v():
@@ -77,9 +77,9 @@ def test_sort_filter_and_search_in_the_pairs_sheet(study):
         table = app.session.table()
         assert await until(pilot, lambda: len(pairs.rows_model) == int(table.feasible.sum()))
         assert all(r.cells["verdict"].text == "✓ feasible" for r in pairs.rows_model)
-        await pilot.press("slash")
+        await pilot.press("F")
         assert await until(pilot, lambda: isinstance(app.screen, InputDialog))
-        await type_text(pilot, "G12")
+        await type_text(pilot, "tr == G12")
         await pilot.press("enter")
         assert await until(pilot, lambda: isinstance(app.screen, FeasibilityScreen)
                            and {r.cells["tr"].value for r in pairs.rows_model} == {"G12"})
@@ -143,11 +143,13 @@ def test_duplicate_delete_save_round_trip(study):
     async def scenario(app, pilot):
         sheet = app.screen.query_one(Sheet)
         sheet.move_to_key("PDS2")
-        await pilot.press("y")
+        await pilot.press("A")
         assert await until(pilot, lambda: [r.key for r in sheet.rows_model][:3]
                            == ["PDS1", "PDS2", "PDS2-copy"])
         sheet.move_to_key("PDS1")
         await pilot.press("D")
+        assert await until(pilot, lambda: isinstance(app.screen, ConfirmDialog))
+        await pilot.press("y")
         assert await until(pilot, lambda: [r.key for r in sheet.rows_model][0] == "PDS2")
         await pilot.press("ctrl+s")
         assert await until(pilot, lambda: not app.session.editor.dirty)
@@ -162,7 +164,7 @@ def test_save_asks_before_overwriting_a_file_changed_on_disk(study):
     _, catalog_path = study
 
     async def scenario(app, pilot):
-        await pilot.press("y")
+        await pilot.press("A")
         assert await until(pilot, lambda: app.session.editor.dirty)
         catalog_path.write_text(catalog_path.read_text() + "\n# edited elsewhere\n")
         await pilot.press("ctrl+s")
@@ -181,7 +183,7 @@ def test_save_asks_before_overwriting_a_file_changed_on_disk(study):
 
 def test_quit_with_unsaved_edits_asks(study):
     async def scenario(app, pilot):
-        await pilot.press("y")
+        await pilot.press("A")
         assert await until(pilot, lambda: app.session.editor.dirty)
         await pilot.press("q")
         assert await until(pilot, lambda: isinstance(app.screen, ConfirmDialog))

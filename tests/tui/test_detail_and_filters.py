@@ -39,7 +39,7 @@ def test_ratio_range_filter_keeps_the_pairs_inside(study):
         await pilot.press("enter")
         assert await until(pilot, lambda: sheet_on(app, FeasibilityScreen))
         sheet = app.screen.query_one(Sheet)
-        await pilot.press("F")
+        await pilot.press("P")
         await pilot.press("b")
         assert await until(pilot, lambda: isinstance(app.screen, InputDialog))
         assert len(sheet.rows_model) == 5 * 8

@@ -3,13 +3,11 @@ compositor output its SVG screenshots are made of). A changed screen fails the t
 deliberate change, regenerate with `KAPLANE_UPDATE_SNAPSHOTS=1 pytest tests/tui/test_snapshots.py`
 and review the diff of tests/tui/snapshots/."""
 
-import io
 import os
 from pathlib import Path
 
 import pytest
-from driving import drive, sheet_on, until
-from rich.console import Console
+from driving import drive, screen_text, sheet_on, until
 
 from app.tui.screens.feasibility import FeasibilityScreen
 from app.tui.screens.triage import TriageScreen
@@ -18,16 +16,6 @@ from app.tui.widgets.sheet import Sheet
 
 SNAPSHOTS = Path(__file__).parent / "snapshots"
 UPDATE = os.environ.get("KAPLANE_UPDATE_SNAPSHOTS") == "1"
-
-
-def screen_text(app) -> str:
-    """The composed screen as plain text, one line per terminal row."""
-    width, height = app.size
-    console = Console(width=width, height=height, file=io.StringIO(), force_terminal=True,
-                      color_system="truecolor", record=True, legacy_windows=False, safe_box=False)
-    console.print(app.screen._compositor.render_update(full=True,
-                                                       screen_stack=app._background_screens))
-    return console.export_text()
 
 
 def triage_ready(app) -> bool:

@@ -20,11 +20,13 @@ from app.model.catalog_edit import Section
 LAYOUTS = ("split", "sheet", "plot")
 
 
-def cycle_layout(body: Widget) -> None:
-    """Sheet and plot → sheet alone → plot alone → both again."""
+def cycle_layout(body: Widget) -> str:
+    """Sheet and plot → sheet alone → plot alone → both again; the layout now shown."""
     current = next((name for name in LAYOUTS if body.has_class(name)), "split")
     body.remove_class(current)
-    body.add_class(LAYOUTS[(LAYOUTS.index(current) + 1) % len(LAYOUTS)])
+    shown = LAYOUTS[(LAYOUTS.index(current) + 1) % len(LAYOUTS)]
+    body.add_class(shown)
+    return shown
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,9 @@ class StudyScreen(Screen):
     def current_figure(self):
         """The plot spec on show, for export (None when the screen has no plot)."""
         return None
+
+    def show_axis(self, name: str) -> None:
+        """The axis key chose axis `name` (override: bring what shows it into view)."""
 
     def on_screen_resume(self) -> None:
         if self.stale:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Callable
+
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -54,21 +56,32 @@ class ConfirmDialog(ModalScreen[bool]):
 
 
 class InputDialog(ModalScreen[str | None]):
-    """One line of text; Enter accepts, Esc cancels (None)."""
+    """One line of text; Enter accepts, Esc cancels (None). With `check`, a text it finds fault
+    with (its message) stays in the dialog with the message under it, never dropped."""
 
     BINDINGS = [Binding("escape", "cancel", "Cancel", id="dialog.cancel")]
 
-    def __init__(self, prompt: str, value: str = "", placeholder: str = "") -> None:
+    def __init__(self, prompt: str, value: str = "", placeholder: str = "",
+                 check: Callable[[str], str | None] | None = None) -> None:
         super().__init__()
-        self.prompt, self.value, self.placeholder = prompt, value, placeholder
+        self.prompt, self.value, self.placeholder, self.check = prompt, value, placeholder, check
 
     def compose(self) -> ComposeResult:
         with Vertical(classes="dialog"):
-            yield Label(self.prompt, classes="dialog-title")
+            yield Static(self.prompt, classes="dialog-title", markup=False)
             yield Input(self.value, placeholder=self.placeholder, id="dialog-input")
+            yield Static("", id="dialog-error", classes="dialog-error", markup=False)
             yield Label("Enter accepts · Esc cancels", classes="dialog-hint")
 
+    @property
+    def error(self) -> str:
+        return str(self.query_one("#dialog-error", Static).render())
+
     def on_input_submitted(self, event: Input.Submitted) -> None:
+        fault = self.check(event.value) if self.check else None
+        if fault:
+            self.query_one("#dialog-error", Static).update(f"✗ {fault}")
+            return
         self.dismiss(event.value)
 
     def action_cancel(self) -> None:

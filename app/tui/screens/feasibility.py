@@ -6,75 +6,50 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import Container
-from textual.widgets import Static
 
 from app.tui import figures
-from app.tui.screens.base import EditTarget, StudyScreen, cycle_layout
+from app.tui.screens.base import EditTarget
 from app.tui.screens.dialogs import InputDialog
+from app.tui.screens.sheet_screen import SheetScreen
 from app.tui.sheets import (FEASIBILITY_COLUMNS, MARGIN_LEGEND, RowFilter, feasibility_rows,
-                            parse_ratio_range)
-from app.tui.widgets.footer import KeysFooter
+                            parse_ratio_range, plural)
 from app.tui.widgets.plot import PlotView
-from app.tui.widgets.sheet import Sheet
-from app.tui.widgets.titlebar import TitleBar
 
 
-class FeasibilityScreen(StudyScreen):
+class FeasibilityScreen(SheetScreen):
     """Pairs of one axis; `pds_id` preselects the PDS filter."""
 
     BINDINGS = [
-        Binding("escape", "app.pop_screen", "Back", id="pairs.back"),
+        Binding("escape", "back", "Back", id="pairs.back",
+                tooltip="Clear the filters; back to the triage sheet when there are none"),
         Binding("f", "toggle_feasible", "Feasible only", id="pairs.feasible",
                 tooltip="Show only the feasible pairs, or all"),
-        Binding("F", "toggle_pds", "One PDS / all", id="pairs.pds", show=False),
+        Binding("P", "toggle_pds", "One PDS / all", id="pairs.pds", show=False),
         Binding("b", "ratio_range", "Ratio range", id="pairs.ratio", show=False,
                 tooltip="Keep pairs with i_t in a range, e.g. 5-12, >7, <12"),
-        Binding("slash", "search", "Search", id="pairs.search", show=False),
         Binding("d", "detail", "Detail", id="pairs.detail", show=False),
     ]
+    SHEET_ID = "pairs-sheet"
 
     def __init__(self, pds_id: str | None = None) -> None:
-        super().__init__()
+        super().__init__(RowFilter(pds=pds_id))
         self.chosen_pds = pds_id
-        self.filter = RowFilter(pds=pds_id)
 
-    def compose(self) -> ComposeResult:
-        yield TitleBar()
-        yield Static(id="status", classes="status")
-        with Container(id="body", classes="split"):
-            yield Sheet(id="pairs-sheet")
-            yield PlotView(id="ka-plot")
-        yield KeysFooter()
+    def columns(self):
+        return FEASIBILITY_COLUMNS
 
-    def on_mount(self) -> None:
-        self.refresh_study()
-        self.sheet.focus()
-
-    @property
-    def sheet(self) -> Sheet:
-        return self.query_one("#pairs-sheet", Sheet)
-
-    @property
-    def plot(self) -> PlotView:
-        return self.query_one("#ka-plot", PlotView)
-
-    def rows(self):
+    def all_rows(self):
         s = self.session
         pds = None
         if self.filter.pds is not None:
             ids = [p.id for p in s.catalog.pds]
             pds = ids.index(self.filter.pds) if self.filter.pds in ids else None
-        return [r for r in feasibility_rows(s.table(), s.catalog, pds) if self.filter.keep(r)]
+        return feasibility_rows(s.table(), s.catalog, pds)
 
-    def refresh_study(self) -> None:
-        self.sheet.show(FEASIBILITY_COLUMNS, self.rows())
-        self.query_one("#status", Static).update(
-            f"{self.session.axis_name}: {self.sheet.shown_text()} pairs · {self.filter.describe()} · "
-            f"{MARGIN_LEGEND}")
-        self._refresh_plot()
+    def status_text(self) -> str:
+        return (f"{self.session.axis_name}: {plural(self.sheet.shown_text(), 'pair')} · "
+                f"{self.filter.describe() or 'all pairs'} · {MARGIN_LEGEND}")
 
     def _refresh_plot(self) -> None:
         row = self.sheet.current_row
@@ -83,15 +58,16 @@ class FeasibilityScreen(StudyScreen):
         self.plot.highlight = figures.pair_key_of(self.session, row.pds, row.transmission) \
             if row else None
 
-    def on_sheet_row_chosen(self, event: Sheet.RowChosen) -> None:
-        self._refresh_plot()
-
     def on_plot_view_point_selected(self, event: PlotView.PointSelected) -> None:
         row = self.sheet.current_row
         pair = figures.pair_of_key(self.session, row.pds if row else None, event.key)
         if pair is not None:
             s = self.session
             self.sheet.move_to_key(f"{s.catalog.pds[pair[0]].id}/{s.catalog.transmissions[pair[1]].id}")
+
+    def action_back(self) -> None:
+        if not self.clear_filters():
+            self.app.pop_screen()
 
     def action_toggle_feasible(self) -> None:
         self.filter = replace(self.filter, feasible_only=not self.filter.feasible_only)
@@ -107,25 +83,20 @@ class FeasibilityScreen(StudyScreen):
         self.refresh_study()
 
     def action_ratio_range(self) -> None:
-        def done(text: str | None) -> None:
-            if text is None:
-                return
+        def check(text: str) -> str | None:
             try:
-                lo, hi = parse_ratio_range(text)
+                parse_ratio_range(text)
             except ValueError:
-                self.notify(f"not a ratio range: {text!r} (try 5-12, >7 or <12)", severity="error")
-                return
-            self.filter = replace(self.filter, ratio_min=lo, ratio_max=hi)
-            self.refresh_study()
-        self.app.push_screen(InputDialog("Ratio range i_t (e.g. 5-12, >7, <12; empty: all)"), done)
+                return f"not a ratio range: {text.strip()!r} (try 5-12, >7 or <12)"
+            return None
 
-    def action_search(self) -> None:
         def done(text: str | None) -> None:
             if text is not None:
-                self.filter = replace(self.filter, search=text.strip())
+                lo, hi = parse_ratio_range(text)
+                self.filter = replace(self.filter, ratio_min=lo, ratio_max=hi)
                 self.refresh_study()
-        self.app.push_screen(InputDialog("Search the pairs (any cell text; empty: none)",
-                                         self.filter.search), done)
+        self.app.push_screen(InputDialog("Ratio range i_t (e.g. 5-12, >7, <12; empty: all)",
+                                         check=check), done)
 
     def action_detail(self) -> None:
         row = self.sheet.current_row
@@ -133,9 +104,6 @@ class FeasibilityScreen(StudyScreen):
             from app.tui.screens.detail import DetailScreen
 
             self.app.push_screen(DetailScreen(row.pds, row.transmission))
-
-    def cycle_layout(self) -> None:
-        cycle_layout(self.query_one("#body", Container))
 
     def on_data_table_cell_selected(self, event) -> None:
         event.stop()
@@ -153,6 +121,3 @@ class FeasibilityScreen(StudyScreen):
     def selected_pair(self) -> tuple[int, int] | None:
         row = self.sheet.current_row
         return (row.pds, row.transmission) if row else None
-
-    def current_figure(self):
-        return self.plot.figure

@@ -3,21 +3,17 @@ current axis. Enter opens the feasibility sheet of the PDS under the cursor."""
 
 from __future__ import annotations
 
-from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import Container
-from textual.widgets import DataTable, Static
+from textual.widgets import DataTable
 
 from app.tui import figures
-from app.tui.screens.base import EditTarget, StudyScreen, cycle_layout
-from app.tui.sheets import MARGIN_LEGEND, triage_columns, triage_rows
-from app.tui.widgets.footer import KeysFooter
+from app.tui.screens.base import EditTarget
+from app.tui.screens.sheet_screen import SheetScreen
+from app.tui.sheets import MARGIN_LEGEND, plural, triage_columns, triage_rows
 from app.tui.widgets.plot import PlotView
-from app.tui.widgets.sheet import Sheet
-from app.tui.widgets.titlebar import TitleBar
 
 
-class TriageScreen(StudyScreen):
+class TriageScreen(SheetScreen):
     """Which PDS can serve which axis, and why not."""
 
     BINDINGS = [
@@ -25,45 +21,28 @@ class TriageScreen(StudyScreen):
                 tooltip="The feasibility sheet of the PDS under the cursor"),
         Binding("d", "detail", "Detail", id="triage.detail", show=False,
                 tooltip="Intervals (paper and exact), quick rejections, why it fails"),
+        Binding("escape", "clear_filters", "Clear filters", id="triage.clear", show=False),
     ]
+    SHEET_ID = "triage-sheet"
 
-    def compose(self) -> ComposeResult:
-        yield TitleBar()
-        yield Static(id="status", classes="status")
-        with Container(id="body", classes="split"):
-            yield Sheet(id="triage-sheet")
-            yield PlotView(id="ka-plot")
-        yield KeysFooter()
+    def columns(self):
+        return triage_columns(self.session.axis_names)
 
-    def on_mount(self) -> None:
-        self.refresh_study()
-        self.query_one(Sheet).focus()
-
-    @property
-    def sheet(self) -> Sheet:
-        return self.query_one("#triage-sheet", Sheet)
-
-    @property
-    def plot(self) -> PlotView:
-        return self.query_one("#ka-plot", PlotView)
-
-    def refresh_study(self) -> None:
+    def all_rows(self):
         s = self.session
-        sizing = s.sizing()
         every_variant = self.app.every_variant() if len(s.variants) > 1 else None
-        self.sheet.show(triage_columns(s.axis_names), triage_rows(sizing, s.ideal, every_variant))
-        self.query_one("#status", Static).update(
-            f"{self.sheet.shown_text()} PDS × {len(s.catalog.transmissions)} gearboxes · "
-            f"{MARGIN_LEGEND} · Enter: pairs")
-        self._refresh_plot()
+        return triage_rows(s.sizing(), s.ideal, every_variant)
+
+    def status_text(self) -> str:
+        s = self.session
+        shown = self.filter.describe()
+        return (f"{self.sheet.shown_text()} PDS × {plural(len(s.catalog.transmissions), 'gearbox', 'gearboxes')}"
+                f"{' · ' + shown if shown else ''} · {MARGIN_LEGEND}")
 
     def _refresh_plot(self) -> None:
         row = self.sheet.current_row
         self.plot.figure = figures.ka_figure(self.session, row.pds if row else None)
         self.plot.highlight = figures.pds_key(self.session, row.pds) if row else None
-
-    def on_sheet_row_chosen(self, event: Sheet.RowChosen) -> None:
-        self._refresh_plot()
 
     def on_plot_view_point_selected(self, event: PlotView.PointSelected) -> None:
         pds = figures.pds_of_key(self.session, event.key)
@@ -88,8 +67,8 @@ class TriageScreen(StudyScreen):
 
             self.app.push_screen(DetailScreen(row.pds))
 
-    def cycle_layout(self) -> None:
-        cycle_layout(self.query_one("#body", Container))
+    def action_clear_filters(self) -> None:
+        self.clear_filters()
 
     def edit_target(self) -> EditTarget | None:
         row, col = self.sheet.current_row, self.sheet.current_column
@@ -107,6 +86,3 @@ class TriageScreen(StudyScreen):
         s = self.session
         pick = pick_pair(s.sizing(), s.axis_sizing(), s.catalog.pds[row.pds].id)
         return pick.p, pick.t
-
-    def current_figure(self):
-        return self.plot.figure

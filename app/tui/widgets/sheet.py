@@ -1,4 +1,6 @@
-"""A spreadsheet of `sheets.Row`s: a cell cursor (arrows or hjkl), sort by the cursor's column,
+"""A spreadsheet of `sheets.Row`s: a cell cursor (arrows or hjkl), the key columns frozen at the
+left while the rest scrolls, sort by the cursor's column (marked ▲/▼ in the header; stable, so
+earlier sorts order the ties), search with `/`, `n`, `N` and a jump to a row by id with `:`,
 margins coloured by class with their glyph in the text, the cursor kept on its row across
 refreshes, at most `MAX_ROWS` rows in the table; a refresh with the same rows rewrites only the
 cells that changed."""
@@ -9,6 +11,7 @@ from rich.cells import cell_len
 from rich.text import Text
 from textual.binding import Binding
 from textual.coordinate import Coordinate
+from textual.geometry import Region
 from textual.message import Message
 from textual.widgets import DataTable
 
@@ -20,6 +23,8 @@ MAX_ROWS = 500
 #: RGB per cell class (the glyph in the text carries the same meaning without colour).
 KIND_STYLES = {"fail": "bold rgb(255,95,95)", "tight": "rgb(240,200,60)",
                "comfortable": "rgb(110,210,110)", "": ""}
+#: Sorts remembered (the last one leads, the earlier ones order its ties).
+SORT_DEPTH = 3
 
 
 def _shown(cell) -> tuple[str, str] | None:
@@ -40,7 +45,13 @@ class Sheet(DataTable):
         Binding("g", "scroll_top", "First row", show=False, id="sheet.top"),
         Binding("G", "scroll_bottom", "Last row", show=False, id="sheet.bottom"),
         Binding("s", "sort", "Sort", id="sheet.sort", show=False,
-                tooltip="Sort by the cursor's column; again to reverse"),
+                tooltip="Sort by the cursor's column; again to reverse (ties keep the last sort)"),
+        Binding("slash", "find", "Search", id="sheet.search", show=False,
+                tooltip="Search the rows as you type; Enter keeps the row, Esc goes back"),
+        Binding("n", "find_next(1)", "Next match", id="sheet.next", show=False),
+        Binding("N", "find_next(-1)", "Previous match", id="sheet.previous", show=False),
+        Binding("colon", "goto", "Go to row", id="sheet.goto", show=False,
+                tooltip="Jump to a row by its id (e.g. PDS4, G9 or PDS4/G9)"),
     ]
 
     class RowChosen(Message):
@@ -56,9 +67,19 @@ class Sheet(DataTable):
         self.columns_spec: list[Column] = []
         self.rows_model: list[Row] = []
         self.all_rows: list[Row] = []
-        self.sort_key: str | None = None
-        self.sort_reverse = False
+        #: (column key, descending) of the sorts asked for, the leading one last.
+        self.sorts: list[tuple[str, bool]] = []
+        #: The text `n` and `N` look for (the last search).
+        self.search_text = ""
         self._last_row: str | None = None
+
+    @property
+    def sort_key(self) -> str | None:
+        return self.sorts[-1][0] if self.sorts else None
+
+    @property
+    def sort_reverse(self) -> bool:
+        return bool(self.sorts) and self.sorts[-1][1]
 
     @property
     def current_row(self) -> Row | None:
@@ -76,8 +97,10 @@ class Sheet(DataTable):
         """Replace the content; the cursor stays on row `keep` (or its current row) and column."""
         keep = keep or (self.current_row.key if self.current_row else None)
         col = self.cursor_column
-        if self.sort_key is not None and any(c.key == self.sort_key for c in columns):
-            rows = sort_rows(rows, self.sort_key, self.sort_reverse)
+        keys = {c.key for c in columns}
+        for key, reverse in self.sorts:
+            if key in keys:
+                rows = sort_rows(rows, key, reverse)
         self.all_rows = rows
         rows = rows[:MAX_ROWS]
         same_columns = [c.key for c in columns] == [c.key for c in self.columns_spec]
@@ -91,6 +114,8 @@ class Sheet(DataTable):
             self.clear(columns=True)
             for c in columns:
                 self.add_column(self._header(c), key=c.key)
+            self.fixed_columns = next((i for i, c in enumerate(columns) if not c.frozen),
+                                      len(columns))
         if not (same_columns and same_rows):
             self.add_rows([[self._cell(r.cells.get(c.key), c) for c in columns] for r in rows])
         target = next((i for i, r in enumerate(rows) if r.key == keep), 0)
@@ -130,15 +155,94 @@ class Sheet(DataTable):
                 return True
         return False
 
+    def reveal(self, keys: list[str]) -> None:
+        """Scroll the columns with these keys into view beside the frozen ones (the first of
+        them at least, when they do not all fit)."""
+        index = [i for i, c in enumerate(self.columns_spec) if c.key in keys]
+        if not index:
+            return
+        first, last = (self._get_column_region(i) for i in (index[0], index[-1]))
+        frozen = sum(self.columns[c.key].get_render_width(self)
+                     for c in self.columns_spec[:self.fixed_columns])
+        width = min(last.right - first.x, max(1, self.scrollable_content_region.width - frozen))
+        self.scroll_to_region(Region(first.x, int(self.scroll_y), width, 1),
+                              spacing=self._get_fixed_offset(), animate=False, force=True)
+
     def action_sort(self) -> None:
         c = self.current_column
         if c is None:
             return
-        self.sort_reverse = not self.sort_reverse if self.sort_key == c.key else False
-        self.sort_key = c.key
-        for col in self.columns_spec:
-            self.columns[col.key].label = self._header(col)
-        self.show(self.columns_spec, self.all_rows)
+        reverse = not self.sort_reverse if self.sort_key == c.key else False
+        self.sorts = [s for s in self.sorts if s[0] != c.key][-(SORT_DEPTH - 1):] + [(c.key, reverse)]
+        columns, self.columns_spec = self.columns_spec, []  # new headers: the columns again
+        self.show(columns, self.all_rows)
+
+    # --- search and jump ------------------------------------------------------------------
+    def find(self, text: str, start: int, step: int = 1) -> bool:
+        """Put the cursor on the first row from `start` on (wrapping; backwards for step -1)
+        whose key or cells hold `text` (case ignored); whether one does."""
+        needle = text.strip().lower()
+        n = len(self.rows_model)
+        if not needle or not n:
+            return False
+        for i in range(n):
+            r = (start + step * i) % n
+            row = self.rows_model[r]
+            if needle in row.key.lower() or any(needle in c.text.lower()
+                                                for c in row.cells.values()):
+                self.move_cursor(row=r, animate=False)
+                return True
+        return False
+
+    def action_find(self) -> None:
+        from app.tui.widgets.search import SearchLine
+
+        self.screen.query_one(SearchLine).open(self, "search")
+
+    def action_goto(self) -> None:
+        from app.tui.widgets.search import SearchLine
+
+        self.screen.query_one(SearchLine).open(self, "goto")
+
+    def action_find_next(self, step: int) -> None:
+        if not self.search_text:
+            self.notify("Nothing to look for: / searches.")
+        elif not self.find(self.search_text, self.cursor_row + step, step):
+            self.notify(f"No row holds “{self.search_text}”.", severity="warning")
+
+    def goto(self, text: str) -> bool:
+        """Put the cursor on the row whose key or id cell is `text` (case ignored), else on the
+        first whose key starts with it; whether there is one."""
+        want = text.strip().lower()
+        if not want:
+            return False
+        ids = [c.key for c in self.columns_spec if c.frozen and not c.numeric]
+        for exact in (True, False):
+            for i, r in enumerate(self.rows_model):
+                names = [r.key.lower()] + [str(r.cells[k].value).lower() for k in ids]
+                if (want in names) if exact else r.key.lower().startswith(want):
+                    self.move_cursor(row=i, animate=False)
+                    return True
+        return False
+
+    # --- copy -----------------------------------------------------------------------------
+    def cell_text(self) -> str | None:
+        """The text of the cell under the cursor."""
+        row, col = self.current_row, self.current_column
+        if row is None or col is None:
+            return None
+        cell = row.cells.get(col.key)
+        return "" if cell is None else cell.text
+
+    def row_text(self) -> str | None:
+        """The row under the cursor as two tab-separated lines, headers then cells (pastes
+        into a spreadsheet as a small table)."""
+        row = self.current_row
+        if row is None:
+            return None
+        cells = [row.cells.get(c.key) for c in self.columns_spec]
+        return ("\t".join(c.label for c in self.columns_spec) + "\n"
+                + "\t".join("" if c is None else c.text for c in cells))
 
     def shown_text(self) -> str:
         """"N rows", or "first 500 of N rows" when the table holds only the first ones."""
