@@ -19,6 +19,7 @@ import numpy as np
 import yaml
 
 from app.model.errors import KaplaneError, shorten
+from app.model.fast_csv import read_plain_table
 from app.model.files import atomic_write, load_yaml, read_text
 
 REQUIRED = ("omega", "tau")
@@ -263,10 +264,27 @@ def read_csv_table(path: Path, text: str | None = None
     """The columns of a numeric CSV with a header row, and the file line of every data row.
 
     Blank lines and lines starting with `#` are skipped; each line is one record (no quoted
-    newlines), so the line numbers in messages are the editor's.
+    newlines), so the line numbers in messages are the editor's. A large plain file is read by
+    polars (`read_plain_table`), anything else line by line here, which names any fault's line.
     """
     origin = str(path)
+
+    def check_header(head_line: int, header: list[str]) -> None:
+        if header[0] != "t":
+            raise KaplaneError(origin, f"line {head_line}, column 1", "the time column t (s)",
+                               shorten(header[0]))
+        for j, h in enumerate(header):
+            if not h:
+                raise KaplaneError(origin, f"line {head_line}, column {j + 1}", "a column name",
+                                   "an empty cell")
+            if header.index(h) != j:
+                raise KaplaneError(origin, f"line {head_line}", "distinct column names",
+                                   f"{shorten(h)} twice")
+
     if text is None:
+        fast = read_plain_table(Path(path), check_header)
+        if fast is not None:
+            return fast
         text = read_text(path)
     records: list[tuple[int, list[str]]] = []
     for number, line in enumerate(text.replace("\r\n", "\n").replace("\r", "\n").split("\n"), 1):
@@ -281,16 +299,7 @@ def read_csv_table(path: Path, text: str | None = None
     if not records:
         raise KaplaneError(origin, "line 1", "a header row starting with t", "an empty file")
     head_line, header = records[0][0], [h.strip() for h in records[0][1]]
-    if header[0] != "t":
-        raise KaplaneError(origin, f"line {head_line}, column 1", "the time column t (s)",
-                           shorten(header[0]))
-    for j, h in enumerate(header):
-        if not h:
-            raise KaplaneError(origin, f"line {head_line}, column {j + 1}", "a column name",
-                               "an empty cell")
-        if header.index(h) != j:
-            raise KaplaneError(origin, f"line {head_line}", "distinct column names",
-                               f"{shorten(h)} twice")
+    check_header(head_line, header)
     data = np.empty((len(records) - 1, len(header)))
     for i, (number, row) in enumerate(records[1:]):
         if len(row) != len(header):
