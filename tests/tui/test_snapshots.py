@@ -1,4 +1,4 @@
-"""Snapshots of the main screens at 80×24 and 160×48, as the text Textual composes (the same
+"""Snapshots of the main screens at 60×20, 80×24 and 160×48, as the text Textual composes (the same
 compositor output its SVG screenshots are made of). A changed screen fails the test; after a
 deliberate change, regenerate with `KAPLANE_UPDATE_SNAPSHOTS=1 pytest tests/tui/test_snapshots.py`
 and review the diff of tests/tui/snapshots/."""
@@ -45,15 +45,15 @@ def capture(study, size, keys, ready):
     return out["text"].replace(str(study[1].parent), "<tmp>")
 
 
-@pytest.mark.parametrize("size", [(80, 24), (160, 48)], ids=["80x24", "160x48"])
+@pytest.mark.parametrize("size", [(60, 20), (80, 24), (160, 48)], ids=["60x20", "80x24", "160x48"])
 @pytest.mark.parametrize("screen,keys,ready", [("triage", [], triage_ready),
                                                ("pairs", ["enter"], pairs_ready)])
 def test_screen_snapshot(study, screen, keys, ready, size):
     text = capture(study, size, keys, ready)
     lines = text.splitlines()
     assert len(lines) == size[1] and all(len(line) <= size[0] for line in lines)
-    if screen == "triage":  # the compact footer keeps help and quit in reach at 80 columns
-        assert "? Help" in lines[-1] and "q Quit" in lines[-1]
+    # the footer keeps help, quit and the palette in reach at any width, no key without its label
+    assert "? Help" in lines[-1] and "q Quit" in lines[-1] and lines[-1].rstrip().endswith("^p palette")
     path = SNAPSHOTS / f"{screen}-{size[0]}x{size[1]}.txt"
     if UPDATE or not path.exists():
         path.write_text(text, encoding="utf-8")

@@ -41,3 +41,15 @@ def test_title_follows_the_sub_title_while_screens_are_switched():
             shown = str(app.screen.query_one(TitleBar).render())
             assert shown == f"{app.title} — study 299"
     asyncio.run(main())
+
+
+def test_a_long_title_loses_its_middle_not_its_ends():
+    from app.tui.widgets.titlebar import elide_middle
+
+    line = "kaplane — delta-payload-4kg 3/3 · paper · axis1 · real · power-flow"
+    for width in (20, 21, 59, 60):
+        shown = elide_middle(line, width)
+        head, tail = shown.split("…")
+        assert len(shown) == width and line.startswith(head) and line.endswith(tail)
+        assert abs(len(head) - len(tail)) <= 1
+    assert elide_middle(line, len(line)) == line

@@ -80,7 +80,9 @@ class InputDialog(ModalScreen[str | None]):
     def on_input_submitted(self, event: Input.Submitted) -> None:
         fault = self.check(event.value) if self.check else None
         if fault:
-            self.query_one("#dialog-error", Static).update(f"✗ {fault}")
+            error = self.query_one("#dialog-error", Static)
+            error.update(f"✗ {fault}")
+            error.add_class("-shown")
             return
         self.dismiss(event.value)
 

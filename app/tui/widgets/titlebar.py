@@ -3,12 +3,31 @@
 Textual's `Header` updates itself from an asynchronous watcher that looks up its child widget;
 when the title changes while a screen is being replaced (the start screen, as the study
 arrives), that lookup fails on the half-removed header and takes the app down. This line is
-one widget, updated in place by a synchronous watcher, so it cannot.
+one widget, updated in place by a synchronous watcher, so it cannot. Too long a line loses its
+middle ("kaplane — delta-pay…ower-flow"): both ends say something.
 """
 
 from __future__ import annotations
 
+from rich.cells import cell_len
+from rich.text import Text
 from textual.widgets import Static
+
+
+def elide_middle(text: str, width: int) -> str:
+    """`text` in at most `width` cells, its middle replaced by "…" when it does not fit."""
+    if cell_len(text) <= width:
+        return text
+    if width < 2:
+        return "…"[:width]
+    head, tail = width // 2, (width - 1) // 2
+    out = text[:head]
+    while cell_len(out) > head:
+        out = out[:-1]
+    end = text[len(text) - tail:] if tail else ""
+    while cell_len(end) > tail:
+        end = end[1:]
+    return out + "…" + end
 
 
 class TitleBar(Static):
@@ -34,5 +53,9 @@ class TitleBar(Static):
         self.watch(self.app, "sub_title", self._show)
 
     def _show(self) -> None:
+        self.refresh()
+
+    def render(self) -> Text:
         app = self.app
-        self.update(f"{app.title} — {app.sub_title}" if app.sub_title else app.title)
+        line = f"{app.title} — {app.sub_title}" if app.sub_title else app.title
+        return Text(elide_middle(line, self.size.width), no_wrap=True)
