@@ -1,8 +1,11 @@
 """Quantities with units, converted to SI on load with pint (bare numbers are taken as SI).
 
 A string is split into a plain decimal number and a unit expression before pint sees it, so
-pint only ever parses unit names and small integer powers: no arithmetic on user numbers
-(`"10**10**10 m"` is refused, not evaluated).
+pint only ever parses unit names and single-digit powers: no arithmetic on user numbers
+(`"10**10**10 m"` and `"s**9**9**9"` are refused, not evaluated). The radian counts as a
+dimension here, although pint takes it as a plain number: an angle is required where one is due
+(a speed in rad/s, rpm or deg/s; Hz is refused, never read as rad/s) and refused where it is not
+(`"50 deg"` is not an efficiency, nor `"0.8 N*m/rad"` a torque).
 """
 
 from __future__ import annotations
@@ -20,9 +23,9 @@ KINDS: dict[str, tuple[str, str]] = {
     "torque": ("N * m", '"0.8 N*m" or "800 mN*m"'),
     "time": ("s", '"0.2 s" or "20 ms"'),
     "voltage": ("V", '"230 V"'),
-    "ratio": ("dimensionless", "a number like 0.9 or \"90 %\""),
+    "ratio": ("dimensionless", '0.9 or "90 %"'),
     "acceleration": ("rad / s ** 2", '"100 rad/s**2"'),
-    "price": ("dimensionless", "a number"),
+    "price": ("dimensionless", "120"),
     # the mechanics of single-axis specs (app/mechanics/axes.py)
     "length": ("m", '"10 mm" or "0.3 m"'),
     "angle": ("rad", '"45 deg" or "0.785 rad"'),
@@ -31,16 +34,18 @@ KINDS: dict[str, tuple[str, str]] = {
     "linear damping": ("N * s / m", '"40 N*s/m"'),
     "angular damping": ("N * m * s / rad", '"0.5 N*m*s/rad"'),
     "frequency": ("Hz", '"1 kHz"'),
+    "current": ("A", '"2.5 A"'),
 }
-
-#: Kinds whose unit must name an angle: pint counts the radian as dimensionless, so "100 Hz"
-#: would otherwise become 100 rad/s instead of 628 rad/s without a word.
-ANGULAR = {"speed", "acceleration"}
 
 _NUMBER = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf))(.*)$",
                      re.IGNORECASE | re.DOTALL)
 #: A unit expression: names, operators, parentheses and one-digit powers.
 _UNIT = re.compile(r"[^\W\d]\w*|[*/()^·%°²³¹⁰⁻]|\d|-|\s+")
+#: A power operator and what may follow it: one digit (signed), itself not raised to a power.
+_POWER = re.compile(r"\*\*|\^")
+_EXPONENT = re.compile(r"\s*[-+]?\d(?!\s*(?:\*\*|\^))")
+#: "Nm" (and kNm, mNm) is not newton-metre to pint: it is refused with the spelling to use.
+_NM = re.compile(r"(?<![^\W\d])([kmMµu]?)Nm\b")
 
 
 @lru_cache(maxsize=1)
@@ -70,7 +75,7 @@ def to_si(value: object, kind: str, source: str, where: str, positive: bool = Fa
         except OverflowError:
             number = math.inf
     elif isinstance(value, str):
-        number = _parse(value, unit, kind, example, source, where)
+        number = _parse(value, kind, source, where)
     else:
         raise KaplaneError(source, where, f"{article(kind)} {kind} like {example}", shorten(value))
     if not math.isfinite(number):
@@ -84,9 +89,14 @@ def to_si(value: object, kind: str, source: str, where: str, positive: bool = Fa
 
 def unit_factor(unit_text: str, kind: str | None, source: str, where: str) -> float:
     """The factor that turns numbers in `unit_text` into SI (`kind` fixes the dimension; None =
-    SI base units of whatever it is), for columns whose unit a manifest states."""
+    SI base units of whatever it is), for columns whose unit a manifest or an option states."""
     if kind is not None:
-        return to_si(f"1 {unit_text}", kind, source, where)
+        unit, example = KINDS[kind]
+        factor = _in_si(1.0, unit_text, kind, source, where, f'"{unit_text}"')
+        if not math.isfinite(factor) or factor == 0:
+            raise KaplaneError(source, where, f"a unit of {kind} like {example}",
+                               shorten(unit_text))
+        return factor
     units = _units(unit_text, "a unit like \"N*m/kg\"", source, where)
     ureg = registry()
     one, two = (float(ureg.Quantity(x, units).to_base_units().magnitude) for x in (1.0, 2.0))
@@ -96,10 +106,9 @@ def unit_factor(unit_text: str, kind: str | None, source: str, where: str) -> fl
     return one
 
 
-def _parse(text: str, unit: str, kind: str, example: str, source: str, where: str) -> float:
+def _parse(text: str, kind: str, source: str, where: str) -> float:
     """A "number unit" string in SI, refusing a unit of the wrong dimension."""
-    import pint
-
+    unit, example = KINDS[kind]
     expected = f"{article(kind)} {kind} like {example}"
     match = _NUMBER.match(text)
     if match is None:
@@ -111,30 +120,66 @@ def _parse(text: str, unit: str, kind: str, example: str, source: str, where: st
     unit_text = match.group(2).strip()
     if not unit_text:
         return number
-    units = _units(unit_text, expected, source, where, shown=text)
+    return _in_si(number, unit_text, kind, source, where, shorten(text))
+
+
+def _in_si(number: float, unit_text: str, kind: str, source: str, where: str, found: str) -> float:
+    """`number` in `unit_text` converted to the SI unit of `kind`; `found` is what an error
+    quotes (the user's whole value)."""
+    import pint
+
+    unit, example = KINDS[kind]
+    expected = f"{article(kind)} {kind} like {example}"
+    units = _units(unit_text, expected, source, where, shown=found)
     ureg = registry()
     try:
-        quantity = ureg.Quantity(number, units)
-        si = quantity.to(unit).magnitude
+        si = ureg.Quantity(number, units).to(unit).magnitude
     except pint.errors.DimensionalityError:
         raise KaplaneError(source, where, f"{article(kind)} {kind} in units of {unit} like "
-                           f"{example}", f'"{text}" ({ureg.Quantity(1.0, units).dimensionality})'
+                           f"{example}", f"{found} ({ureg.Quantity(1.0, units).dimensionality})"
                            ) from None
     except (pint.errors.PintError, ValueError, TypeError, OverflowError, ZeroDivisionError):
-        raise KaplaneError(source, where, expected, shorten(text)) from None
-    if kind in ANGULAR and _radians(ureg.Quantity(1.0, units)) != 1:
-        raise KaplaneError(source, where, f"{article(kind)} {kind} whose unit names the angle, "
-                           f"like {example} (1/s alone could mean rad/s or rev/s)", shorten(text))
+        raise KaplaneError(source, where, expected, found) from None
+    _check_angle(_radians(ureg.Quantity(1.0, units)), kind, source, where, found)
     return float(si)
 
 
+def _check_angle(power: float, kind: str, source: str, where: str, found: str) -> None:
+    """Refuse a unit whose power of the radian differs from the kind's SI unit's (pint counts
+    the radian as a plain number, so "N*m*rad" would pass as a torque, "Hz" as rad/s)."""
+    unit, example = KINDS[kind]
+    want = _si_radians(unit)
+    if power == want:
+        return
+    if want and not power:
+        hint = (" (Hz or 1/s alone could mean rad/s or rev/s: write rev/s or rad/s)"
+                if kind in ("speed", "acceleration") else "")
+        expected = f"{article(kind)} {kind} whose unit names the angle, like {example}{hint}"
+    elif not want:
+        expected = (f"{article(kind)} {kind} whose unit holds no angle (rad, deg), like {example}")
+    else:
+        expected = f"{article(kind)} {kind} in units of {unit} like {example}"
+    raise KaplaneError(source, where, expected, found)
+
+
+@lru_cache(maxsize=None)
+def _si_radians(unit: str) -> float:
+    """The power of the radian in the SI unit of a kind (1 for rad/s, 0 for N*m)."""
+    return _radians(registry().Quantity(1.0, unit))
+
+
 def _units(unit_text: str, expected: str, source: str, where: str, shown: str | None = None):
-    """`unit_text` parsed as a pint unit, after checking it holds only names and small powers;
-    `shown` is what an error quotes (the whole value the unit came with)."""
-    found = shorten(unit_text if shown is None else shown)
+    """`unit_text` parsed as a pint unit, after checking it holds only names and single-digit
+    powers; `shown` is what an error quotes (the whole value the unit came with, quoted)."""
+    found = shown or shorten(unit_text)
     if (len(unit_text) > 100 or re.search(r"\d\d", unit_text)
-            or "".join(_UNIT.findall(unit_text)) != unit_text):
+            or "".join(_UNIT.findall(unit_text)) != unit_text
+            or any(not _EXPONENT.match(unit_text, m.end()) for m in _POWER.finditer(unit_text))):
         raise KaplaneError(source, where, expected, found)
+    if _NM.search(unit_text):
+        spelled = _NM.sub(lambda m: f"{m.group(1)}N*m", found)
+        raise KaplaneError(source, where, expected, f'{found} ("Nm" is not newton-metre to pint: '
+                           f"write {spelled})")
     try:
         return registry().parse_units(unit_text)
     except Exception:  # pint's parser reports malformed text in many types (even AssertionError)
