@@ -212,7 +212,7 @@ class KaplaneApp(App):
     def action_help(self) -> None:
         from app.tui.screens.help import HelpScreen
 
-        self.push_screen(HelpScreen())
+        self.push_screen(HelpScreen(type(self.screen)))
 
     def action_axis(self, index: int) -> None:
         if self._require_session():

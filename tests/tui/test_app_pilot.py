@@ -234,12 +234,13 @@ def test_axis_keys_modes_and_plot_follow_the_cursor(study):
 
 
 def test_help_lists_every_key_and_the_palette_offers_them(study):
-    from app.tui.screens.help import binding_sources, keys_markdown
+    from app.tui.screens.help import binding_sources, help_renderable, keys_text, listed
 
-    text = keys_markdown()
+    text = keys_text().plain
     for _, cls in binding_sources():
-        for b in cls.BINDINGS:
+        for b in listed(cls.BINDINGS):
             assert (b.tooltip or b.description) in text
+    assert "1…9" in text and "Axis 2" not in text  # the axis keys take one line
 
     async def scenario(app, pilot):
         from app.tui.commands import KaplaneCommands
@@ -250,6 +251,16 @@ def test_help_lists_every_key_and_the_palette_offers_them(study):
             assert wanted in titles
         await pilot.press("question_mark")
         assert await until(pilot, lambda: type(app.screen).__name__ == "HelpScreen")
+        shown = help_renderable(app.screen.current)
+        assert str(shown.renderables[0]).startswith("Triage sheet\n")  # this screen's keys first
+        await pilot.press("escape")
+        await pilot.press("enter")
+        assert await until(pilot, lambda: sheet_on(app, FeasibilityScreen))
+        await pilot.press("question_mark")
+        assert await until(pilot, lambda: type(app.screen).__name__ == "HelpScreen")
+        first = str(help_renderable(app.screen.current).renderables[0]).splitlines()
+        assert first[0] == "Feasibility sheet" and "Everywhere" in first
+        assert first.index("Triage and feasibility sheets") < first.index("Everywhere")
     drive(study, scenario)
 
 

@@ -1,15 +1,30 @@
-"""`?`: the help text and every key of every screen and widget, generated from their bindings
-so the list cannot fall behind the code."""
+"""`?`: the keys of the screen on show first, then every other screen's and widget's, generated
+from their bindings so the list cannot fall behind the code; the help text after them.
+
+A full screen (a modal one would repaint the sheet and plot dimmed behind it) with the text in a
+`RichLog`, which renders it once and then draws only the lines in view: Textual's Markdown
+widget took a second to lay out the tables. The text is built once per screen kind."""
 
 from __future__ import annotations
 
+from functools import cache
 from importlib.resources import files
 
+from rich.console import Group
+from rich.markdown import Markdown
+from rich.text import Text
 from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import VerticalScroll
-from textual.screen import ModalScreen
-from textual.widgets import Markdown
+from textual.screen import Screen
+from textual.widgets import RichLog
+
+#: Keys that are not bindings of ours (Textual's own, and the plot's arrows).
+ALSO = (("Ctrl+P", "command palette: every action by name"),
+        ("Tab Shift+Tab", "move focus (sheet ↔ plot)"),
+        ("arrows hjkl", "move the cursor / pan the plot"))
+KEY_NAMES = {"question_mark": "?", "slash": "/", "plus": "+", "equals_sign": "=", "minus": "-",
+             "left_square_bracket": "[", "right_square_bracket": "]", "escape": "Esc",
+             "enter": "Enter", "delete": "Del", "colon": ":"}
 
 
 def binding_sources() -> list[tuple[str, type]]:
@@ -20,57 +35,100 @@ def binding_sources() -> list[tuple[str, type]]:
     from app.tui.screens.feasibility import FeasibilityScreen
     from app.tui.screens.files import FilePicker
     from app.tui.screens.figure_view import FigureScreen
+    from app.tui.screens.sheet_screen import SheetScreen
     from app.tui.screens.triage import TriageScreen
     from app.tui.widgets.plot import PlotView
     from app.tui.widgets.sheet import Sheet
 
     return [("Everywhere", KaplaneApp), ("Triage sheet", TriageScreen),
             ("Feasibility sheet", FeasibilityScreen), ("Any sheet", Sheet),
+            ("Triage and feasibility sheets", SheetScreen),
             ("Plot (when focused)", PlotView), ("PDS detail", DetailScreen),
             ("Time and variants views", FigureScreen), ("Model vs measurement", DiagnoseScreen),
             ("File picker", FilePicker)]
 
 
 def key_text(binding: Binding) -> str:
-    keys = [k.strip() for k in binding.key.split(",")]
-    names = {"question_mark": "?", "slash": "/", "plus": "+", "equals_sign": "=", "minus": "-",
-             "left_square_bracket": "[", "right_square_bracket": "]", "escape": "Esc",
-             "enter": "Enter", "delete": "Del"}
-    return " ".join(f"`{names.get(k, k)}`" for k in keys)
+    if binding.key_display:
+        return binding.key_display
+    return " ".join(KEY_NAMES.get(k.strip(), k.strip()) for k in binding.key.split(","))
 
 
-def keys_markdown() -> str:
-    """Markdown tables of every binding, grouped by where it applies."""
-    out = []
-    for heading, cls in binding_sources():
-        rows = []
-        for b in cls.BINDINGS:
-            b = b if isinstance(b, Binding) else Binding(*b)
+def listed(bindings) -> list[Binding]:
+    """The bindings the help names: one line per action, so `1`…`9` (one action with nine
+    arguments, only the first with a tooltip) take one line, not nine."""
+    out, actions = [], set()
+    for b in bindings:
+        b = b if isinstance(b, Binding) else Binding(*b)
+        name = b.action.split("(")[0]
+        if name in actions and not b.tooltip:
+            continue
+        actions.add(name)
+        out.append(b)
+    return out
+
+
+def ordered_sources(current: type | None) -> list[tuple[str, type]]:
+    """The sources with those that apply to the `current` screen (its class, its bases and the
+    widgets it holds) first, then the app's, then the rest."""
+    sources = binding_sources()
+    mine = [s for s in sources if current is not None and isinstance(s[1], type)
+            and issubclass(current, s[1]) and s[0] != "Everywhere"]
+    if any(s[0] == "Triage and feasibility sheets" for s in mine):
+        mine += [s for s in sources if s[0] in ("Any sheet", "Plot (when focused)")]
+    first = mine + [s for s in sources if s[0] == "Everywhere"]
+    return first + [s for s in sources if s not in first]
+
+
+def keys_text(current: type | None = None) -> Text:
+    """Every binding grouped by where it applies, the current screen's groups first."""
+    out = Text()
+    for heading, cls in ordered_sources(current):
+        out.append(f"{heading}\n", style="bold underline")
+        for b in listed(cls.BINDINGS):
             text = b.tooltip or b.description
             if b.description and text != b.description:
                 text = f"{b.description}: {text}"
-            rows.append(f"| {key_text(b)} | {text} |")
-        out.append(f"## {heading}\n\n| key | action |\n|---|---|\n" + "\n".join(rows))
-    out.append("## Also\n\n| key | action |\n|---|---|\n| `Ctrl+P` | command palette: every "
-               "action by name |\n| `Tab` `Shift+Tab` | move focus (sheet ↔ plot) |\n| arrows "
-               "`hjkl` | move the cursor / pan the plot |")
-    return "\n\n".join(out)
+            out.append(f"  {key_text(b):<14}", style="bold")
+            out.append(f" {text}\n")
+        out.append("\n")
+    out.append("Also\n", style="bold underline")
+    for key, text in ALSO:
+        out.append(f"  {key:<14}", style="bold")
+        out.append(f" {text}\n")
+    return out
 
 
-class HelpScreen(ModalScreen[None]):
-    """The help text and the key tables; Esc, q or ? closes it."""
+@cache
+def help_renderable(current: type | None) -> Group:
+    """The keys, then the help text (built once per screen kind)."""
+    prose = files("app.tui").joinpath("help.md").read_text(encoding="utf-8")
+    return Group(keys_text(current), Markdown(prose))
+
+
+class HelpScreen(Screen[None]):
+    """The keys and the help text; Esc, q or ? closes it."""
 
     BINDINGS = [Binding("escape,q,question_mark", "dismiss", "Close", id="help.close"),
                 Binding("j", "scroll(1)", "Down", show=False, id="help.down"),
                 Binding("k", "scroll(-1)", "Up", show=False, id="help.up")]
 
+    def __init__(self, current: type | None = None) -> None:
+        super().__init__()
+        self.current = current
+
     def compose(self) -> ComposeResult:
-        text = files("app.tui").joinpath("help.md").read_text(encoding="utf-8")
-        with VerticalScroll(id="help-scroll"):
-            yield Markdown(text + "\n\n" + keys_markdown(), id="help")
+        from app.tui.widgets.footer import KeysFooter
+        from app.tui.widgets.titlebar import TitleBar
+
+        yield TitleBar()
+        yield RichLog(id="help-scroll", wrap=True, auto_scroll=False)
+        yield KeysFooter()
 
     def on_mount(self) -> None:
-        self.query_one("#help-scroll").focus()
+        log = self.query_one("#help-scroll", RichLog)
+        log.write(help_renderable(self.current), scroll_end=False)
+        log.focus()
 
     def action_scroll(self, step: int) -> None:
         scroll = self.query_one("#help-scroll")
