@@ -32,8 +32,7 @@ def envelope(tau: np.ndarray, alpha: np.ndarray) -> Envelope:
     alpha = np.asarray(alpha, dtype=float)
     if tau.size == 0:
         return Envelope(np.zeros(1), np.zeros(1), np.zeros(0))
-    a = np.concatenate((tau, -tau))
-    b = np.concatenate((alpha, -alpha))
+    a, b = _undominated(np.concatenate((tau, -tau)), np.concatenate((alpha, -alpha)))
     order = np.lexsort((a, b))  # by slope, then intercept
     a, b = a[order], b[order]
     last = np.ones(a.size, dtype=bool)
@@ -46,7 +45,9 @@ def envelope(tau: np.ndarray, alpha: np.ndarray) -> Envelope:
     # A line below a steeper one at s = 0 is below it for every s > 0: keep the Pareto front.
     above_steeper = np.append(np.maximum.accumulate(a[::-1])[::-1][1:], -np.inf)
     keep = a > above_steeper
-    a, b = a[keep], b[keep]
+    a, b = _drop_dominated(a[keep], b[keep])
+    if a.size < 3 or not _dominated(a, b).any():  # a convex chain already: the loop keeps it all
+        return _envelope_of_chain(a, b)
     hull_a: list[float] = []
     hull_b: list[float] = []
     for ai, bi in zip(a.tolist(), b.tolist()):
@@ -65,6 +66,60 @@ def envelope(tau: np.ndarray, alpha: np.ndarray) -> Envelope:
             break
         hull_a.append(ai)
         hull_b.append(bi)
-    ha, hb = np.array(hull_a), np.array(hull_b)
+    return _envelope_of_chain(np.array(hull_a), np.array(hull_b))
+
+
+#: Lines on top somewhere whose lower-left quadrants `_undominated` clears; and the smallest
+#: number of lines worth it (below, the sort is quicker than the clearing).
+PIVOTS = 8
+MANY_LINES = 20_000
+
+
+def _undominated(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The lines (a, b) without those that another line is nowhere below (a_j ≥ a_i and
+    b_j ≥ b_i), found against a few lines of the envelope (each on top at some s ≥ 0). Only
+    comparisons: the lines the envelope keeps are all still there, and the sort that follows
+    has thousands of lines, not the millions of a long cycle."""
+    if a.size < MANY_LINES:
+        return a, b
+    scale = np.abs(a).max() / max(float(np.abs(b).max()), np.finfo(float).tiny)
+    pivots = {int(np.argmax(a)), int(np.argmax(b))}
+    pivots |= {int(np.argmax(a + b * s)) for s in scale * np.geomspace(1e-3, 1e3, PIVOTS - 2)}
+    out = np.zeros(a.size, dtype=bool)
+    for j in pivots:
+        out |= (a <= a[j]) & (b <= b[j])
+    out[list(pivots)] = False
+    return a[~out], b[~out]
+
+
+#: Passes of `_drop_dominated` before the exact loop takes over (each pass is a few array
+#: operations; a recorded hour of samples needs a handful).
+PASSES = 64
+
+
+def _dominated(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(n-2,) whether each inner line of a chain (slopes rising, intercepts falling) is nowhere
+    above its two neighbours: the loop's test, for every line at once."""
+    a1, b1, a2, b2, a3, b3 = a[:-2], b[:-2], a[1:-1], b[1:-1], a[2:], b[2:]
+    return (a1 - a3) * (b2 - b1) <= (a1 - a2) * (b3 - b1)
+
+
+def _drop_dominated(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The chain without lines that are nowhere above their neighbours, removed all at once
+    and repeated: such a line is on top nowhere, so none of the envelope's lines is lost, and
+    the exact loop that follows has only the few lines left to settle (long cycles, E1)."""
+    for _ in range(PASSES):
+        if a.size < 3:
+            break
+        drop = _dominated(a, b)
+        if not drop.any():
+            break
+        keep = np.concatenate(([True], ~drop, [True]))
+        a, b = a[keep], b[keep]
+    return a, b
+
+
+def _envelope_of_chain(ha: np.ndarray, hb: np.ndarray) -> Envelope:
+    """The envelope whose pieces are the lines of a convex chain, in order."""
     breaks = (ha[:-1] - ha[1:]) / (hb[1:] - hb[:-1])
     return Envelope(ha, hb, breaks)
