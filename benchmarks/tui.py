@@ -1,11 +1,14 @@
-"""TUI speed: start-up to the first painted triage sheet, and catalogue edit → repainted sheet
-and plot, for the paper catalogue and a 2,000-entry one (1,980 PDS + 20 gearboxes).
+"""TUI speed: start-up to the first painted triage sheet, catalogue edit → repainted sheet
+and plot, and every key's response (key → its screen repainted), for the paper catalogue and a
+2,000-entry one (1,980 PDS + 20 gearboxes).
 
-Targets (issue 5): start-up under 1.5 s; edit-to-repaint under 100 ms (paper) and 300 ms
-(2,000 entries). Baselines in the same run: start-up of a bare Textual app that paints one
-line (the floor no TUI beats), and an edit done the brute way — rewrite the YAML, reload and
-re-validate the whole catalogue, re-size, repaint — against the app's edit command, which
-re-validates the one changed entry. Run: python benchmarks/tui.py [--cycle PATH]
+Targets (issues 5 and 11): start-up under 1.5 s; edit-to-repaint and every key under 100 ms
+(paper) and 300 ms (2,000 entries). Baselines in the same run: start-up of a bare Textual app
+that paints one line (the floor no TUI beats); an edit done the brute way — rewrite the YAML,
+reload and re-validate the whole catalogue, re-size, repaint — against the app's edit command,
+which re-validates the one changed entry; and for the keys, an unbound key followed by the
+same full repaint (the floor of any key on that screen; on a loaded machine every figure grows,
+the ratio to the floor much less). Run: python benchmarks/tui.py [--cycle PATH] [--keys-only]
 """
 
 from __future__ import annotations
@@ -129,14 +132,70 @@ async def edit_times(cycle: Path, catalog: Path, runs: int) -> tuple[float, floa
     return statistics.median(fast), statistics.median(brute)
 
 
+#: (key, what it opens or changes, the key that undoes it or None), pressed in this order on the
+#: triage sheet; each is timed from the key to its screen repainted.
+KEYS = (("question_mark", "help", "escape"), ("m", "efficiency mode", None),
+        ("m", "efficiency mode back", None), ("t", "time view", "escape"),
+        ("v", "variants view", "escape"), ("enter", "pairs sheet", "escape"),
+        ("i", "ideal transmissions", None), ("i", "real transmissions", None),
+        ("2", "axis 2", None), ("1", "axis 1", None), ("p", "layout", None),
+        ("s", "sort", None), ("slash", "search line", "escape"), ("d", "detail", "escape"),
+        ("ctrl+p", "command palette", "escape"))
+
+
+async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, float]:
+    """Median key → repainted screen for each of KEYS, and the floor: an unbound key (F12)
+    followed by the same full repaint."""
+    from app.tui.app import KaplaneApp
+    from app.tui.screens.triage import TriageScreen
+
+    app = KaplaneApp([cycle], catalog)
+
+    async def timed(pilot, key: str) -> float:
+        t = time.perf_counter()
+        await pilot.press(key)
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        app.screen._compositor.render_update(full=True)
+        return time.perf_counter() - t
+
+    times: dict[int, list[float]] = {i: [] for i in range(len(KEYS))}
+    floor = []
+    async with app.run_test(size=(160, 48)) as pilot:
+        while not isinstance(app.screen, TriageScreen):
+            await asyncio.sleep(0.01)
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        for _ in range(runs):
+            for i, (key, _, back) in enumerate(KEYS):
+                times[i].append(await timed(pilot, key))
+                if back:
+                    await timed(pilot, back)
+            floor.append(await timed(pilot, "f12"))
+    return [statistics.median(times[i]) for i in range(len(KEYS))], statistics.median(floor)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cycle", default=str(DEFAULT_CYCLE))
     parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--keys-only", action="store_true", help="time the keys only")
     args = parser.parse_args()
     cycle = Path(args.cycle)
     if not cycle.exists():
         sys.exit(f"no cycle at {cycle}: generate it (kaplane cycle ...) or pass --cycle PATH")
+
+    big = big_catalog(Path(tempfile.mkdtemp()) / "big.yaml")
+    for label, catalog, target in (("paper catalogue", DEFAULT_CATALOG, 100),
+                                   ("2,000 entries", big, 300)):
+        medians, floor = asyncio.run(key_times(cycle, catalog, args.runs))
+        print(f"keys, {label} (target {target} ms; floor: unbound key + repaint "
+              f"{floor * 1e3:.0f} ms):")
+        for (key, what, _), t in zip(KEYS, medians):
+            mark = "ok" if t * 1e3 <= target else "SLOW"
+            print(f"  {key:<14} {what:<22} {t * 1e3:6.0f} ms  {mark:<4}  ×{t / floor:.1f} floor")
+    if args.keys_only:
+        return
 
     ours, ours_wall = timed_process(STARTUP_SCRIPT.format(root=str(ROOT), cycle=str(cycle),
                                                           catalog=str(DEFAULT_CATALOG)), args.runs)
@@ -146,9 +205,7 @@ def main() -> None:
           f" ratio {ours / floor:.2f}")
 
     for label, catalog, target in (("paper catalogue", DEFAULT_CATALOG, 100),
-                                   ("2,000 entries", None, 300)):
-        if catalog is None:
-            catalog = big_catalog(Path(tempfile.mkdtemp()) / "big.yaml")
+                                   ("2,000 entries", big, 300)):
         fast, brute = asyncio.run(edit_times(cycle, catalog, args.runs))
         print(f"edit → repainted sheet and plot, {label}: {fast * 1e3:.0f} ms (target {target} ms);"
               f" brute reload {brute * 1e3:.0f} ms; ratio {brute / fast:.1f}×")
