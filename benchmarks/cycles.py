@@ -19,6 +19,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from app.mechanics.delta import DeltaModel, DeltaParameters  # noqa: E402
 from app.mechanics.delta_cycle import delta_cycle, delta_loads, reference_cycle  # noqa: E402
+from app.studies.delta_table3 import with_table3_comparison  # noqa: E402
 from app.mechanics.motion import sample_times  # noqa: E402
 from app.mechanics.urdf import (Payload, actuated_joints, example_robot_path,  # noqa: E402
                                 load_robot, spline_trajectory, urdf_cycle)
@@ -35,7 +36,7 @@ def timed(fn, *args, **kwargs):
 def delta_all_payloads(rate: float):
     """The command's route: one Pinocchio pass, then each payload's cycle with its manifest."""
     base = delta_loads(rate=rate)
-    return [delta_cycle(m, rate=rate, base=base) for m in PAYLOADS]
+    return [with_table3_comparison(delta_cycle(m, rate=rate, base=base)) for m in PAYLOADS]
 
 
 def delta_brute_force(rate: float):

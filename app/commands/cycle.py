@@ -104,6 +104,7 @@ def _override(obj, name: str, value: float | None, flag: str, words: list[str]):
 def run_delta(args: argparse.Namespace) -> int:
     from app.mechanics.delta import DeltaParameters
     from app.mechanics.delta_cycle import PathChoices, delta_cycle, delta_loads
+    from app.studies.delta_table3 import with_table3_comparison
 
     options: list[str] = []
     params = _override(DeltaParameters(), "pulley_radius", args.pulley_radius, "--pulley-radius",
@@ -116,7 +117,8 @@ def run_delta(args: argparse.Namespace) -> int:
     for payload, target in zip(args.payload, targets):
         command = _command("delta", "--payload", f"{payload:g}", *options, "--rate",
                            f"{args.rate:g}", str(target))
-        _write(delta_cycle(payload, params, choices, args.rate, command=command, base=base), target)
+        _write(with_table3_comparison(delta_cycle(payload, params, choices, args.rate,
+                                                  command=command, base=base)), target)
     return 0
 
 

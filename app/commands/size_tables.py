@@ -4,14 +4,17 @@ from __future__ import annotations
 
 import numpy as np
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 from rich.text import Text
 
-from app.engine.evaluate import PairTable
 from app.engine.export import pair_order, pds_order
 from app.engine.study import AxisSizing, Sizing, first_rejection, ratios_inside
+from app.model.errors import printable
 from app.wording import figure, plural
 
+#: Longest id or name shown; a longer one ends in "…" (the JSON keeps it whole).
+MAX_SHOWN = 40
 #: Margins below 1 fail; below TIGHT they are tight; above, comfortable.
 TIGHT = 1.2
 #: What limits a failing pair, in a word (keys of PairTable.margins()).
@@ -22,6 +25,18 @@ SHORT = {"m_v": "speed", "m_tau_rated": "rms", "m_tau_peak": "peak", "m_tau_ube"
 
 #: One line under the header: what the codes in the output mean (docs/glossary.md has them all).
 CODES_KEY = "[dim](n): the paper's equation n; E1–E9: kaplane's own checks, in docs/glossary.md[/]"
+
+
+def plain_text(text: str, limit: int = MAX_SHOWN) -> Text:
+    """User text (an id, a name) as plain rich Text: control characters escaped, neither markup
+    nor highlighting (rich's highlighter takes seconds on a long id), cut to `limit`."""
+    text = printable(str(text))
+    return Text(text if len(text) <= limit else text[: limit - 1] + "…")
+
+
+def markup(text: str, limit: int = MAX_SHOWN) -> str:
+    """`plain_text` for a rich markup string."""
+    return escape(plain_text(text, limit).plain)
 
 
 def margin_text(value: float) -> Text:
@@ -43,7 +58,7 @@ def axis_title(name: str) -> str:
 def _pds_table(a: AxisSizing, rows: np.ndarray) -> Table:
     """The PDS `rows` of an axis in the K–A plane, with the catalogue ratios inside each one's
     ideal-ratio interval (or why there are none)."""
-    tab = Table(title=f"{axis_title(a.name)}: PDS in the K–A plane (ideal ratios)",
+    tab = Table(title=f"{markup(axis_title(a.name))}: PDS in the K–A plane (ideal ratios)",
                 title_justify="left", show_edge=False, pad_edge=False)
     for col, just in (("PDS", "left"), ("K_max", "right"), ("A_rated", "right"),
                       ("A_max", "right"), ("i (paper)", "right"), ("i (exact)", "right"),
@@ -58,7 +73,7 @@ def _pds_table(a: AxisSizing, rows: np.ndarray) -> Table:
         pid = an.ids[p]
         inside = ratios_inside(a, p)
         why = first_rejection_short(a, p)
-        tab.add_row(pid, f"{an.k_pds_max[p]:.2f}", f"{an.a_pds_rated[p]:.1f}",
+        tab.add_row(plain_text(pid), f"{an.k_pds_max[p]:.2f}", f"{an.a_pds_rated[p]:.1f}",
                     f"{an.a_pds_max[p]:.1f}", span(an.ratio_min[p], an.ratio_max[p]),
                     span(an.ratio_min_exact[p], an.ratio_max_exact[p]),
                     ", ".join(f"{r:g}" for r in inside) if inside else Text(why, style="dim"))
@@ -82,7 +97,7 @@ def _pair_table(sizing: Sizing, a: AxisSizing, ideal: bool, feasible_only: bool,
                 limit: int, narrow: bool = False) -> Table:
     table = a.table(ideal)
     kind = "ideal transmissions" if ideal else f"catalogue transmissions, {sizing.mode} efficiency"
-    tab = Table(title=f"{axis_title(a.name)}: pairs ({kind})", title_justify="left", show_edge=False,
+    tab = Table(title=f"{markup(axis_title(a.name))}: pairs ({kind})", title_justify="left", show_edge=False,
                 pad_edge=False, collapse_padding=narrow)
     for col in ("PDS", "gear", "i", "K_m", "M_v", "M_τrat", "M_τpk", "M_τube", "gearbox", "verdict"):
         # ids and verdicts fold onto a second line in a narrow terminal: never cut an id short
@@ -100,8 +115,8 @@ def _pair_table(sizing: Sizing, a: AxisSizing, ideal: bool, feasible_only: bool,
             verdict = Text("ube only", style="yellow")
         else:
             verdict = Text("✗ " + SHORT[table.limiting(p, t)], style="red")
-        tab.add_row(table.pds_ids[p], table.transmission_ids[t], f"{table.ratio[t]:g}",
-                    f"{table.k_m[p, t]:.2f}", margin_text(table.m_v[p, t]),
+        tab.add_row(plain_text(table.pds_ids[p]), plain_text(table.transmission_ids[t]),
+                    f"{table.ratio[t]:g}", f"{table.k_m[p, t]:.2f}", margin_text(table.m_v[p, t]),
                     margin_text(table.m_tau_rated[p, t]), margin_text(table.m_tau_peak[p, t]),
                     margin_text(table.m_tau_ube[p, t]), margin_text(gear), verdict)
     if shown < len(ps):
@@ -112,22 +127,22 @@ def _pair_table(sizing: Sizing, a: AxisSizing, ideal: bool, feasible_only: bool,
 def print_tables(sizing: Sizing, axes: list[AxisSizing], ideal: bool, feasible_only: bool,
                  sort: str, limit: int, console: Console | None = None) -> None:
     """Header, then per axis the PDS intervals and the pairs; the reasons of the best failures."""
-    console = console or Console()
+    console = console or Console(highlight=False)
     cycle, catalog = sizing.cycle, sizing.catalog
-    console.print(f"[bold]kaplane size[/]  cycle [cyan]{cycle.name}[/] "
+    console.print(f"[bold]kaplane size[/]  cycle [cyan]{markup(cycle.name)}[/] "
                   f"({plural(len(cycle.axes), 'axis', 'axes')}, T_c = {cycle.period:.3f} s)  "
-                  f"catalogue [cyan]{catalog.name}[/] ({plural(len(catalog.pds), 'PDS', 'PDS')}, "
+                  f"catalogue [cyan]{markup(catalog.name)}[/] ({plural(len(catalog.pds), 'PDS', 'PDS')}, "
                   f"{plural(len(catalog.transmissions), 'transmission')})  "
                   f"efficiency: {sizing.mode}")
     for note in cycle.notes:
-        console.print(f"[yellow]note:[/] {note}")
+        console.print(f"[yellow]note:[/] {markup(note, 10 * MAX_SHOWN)}")
     console.print(f"margins: [red]✗ < 1 fails[/], [yellow]! < {TIGHT} tight[/], "
                   f"[green]≥ {TIGHT} comfortable[/]; gearbox = worst of T2max, T2N, n1max, n1N")
     console.print(CODES_KEY)
     for a in axes:
         s = a.stats
         console.print()
-        console.print(f"[bold]{axis_title(a.name)}[/]: ω_peak {figure(s.omega_l_peak)} rad/s, "
+        console.print(f"[bold]{markup(axis_title(a.name))}[/]: ω_peak {figure(s.omega_l_peak)} rad/s, "
                       f"τ_peak {figure(s.tau_l_peak)} N·m, τ_rms {figure(s.tau_l_rms)} N·m, "
                       f"α_peak {figure(s.alpha_l_peak)} rad/s², α_rms {figure(s.alpha_l_rms)} "
                       f"rad/s², L̄ {figure(s.l_bar)} N·m/s²")
@@ -141,4 +156,4 @@ def print_tables(sizing: Sizing, axes: list[AxisSizing], ideal: bool, feasible_o
         for p in map(int, rows):
             why = first_rejection(sizing, a.name, p, ideal)
             if why and not feasible_only:
-                console.print(f"  [dim]{table.pds_ids[p]}: {why}[/]")
+                console.print(f"  [dim]{markup(table.pds_ids[p])}: {markup(why, 10 * MAX_SHOWN)}[/]")

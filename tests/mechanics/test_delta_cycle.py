@@ -10,10 +10,10 @@ import pytest
 from app import PROJECT_ROOT
 from app.defaults import DEFAULT_CATALOG, DEFAULT_CYCLE
 from app.mechanics.delta import DeltaParameters
-from app.mechanics.delta_cycle import (TABLE1, TABLE3, PathChoices, delta_cycle, reference_cycle,
-                                       table3_margins, table_point)
+from app.mechanics.delta_cycle import TABLE1, PathChoices, delta_cycle, reference_cycle, table_point
 from app.model.catalog import load_catalog
 from app.model.cycle import cycle_columns, load_cycle
+from app.studies.delta_table3 import TABLE3, table3_margins, with_table3_comparison
 
 CYCLES = PROJECT_ROOT / "cycles"
 
@@ -83,7 +83,7 @@ def test_committed_4kg_cycle_is_what_the_code_makes(committed):
     assert DEFAULT_CYCLE == CYCLES / "delta-payload-4kg.yaml"
     stored = committed[4]
     assert stored.source == "kaplane cycle delta --payload 4 --rate 1000 -o cycles/delta-payload-4kg.csv"
-    fresh = delta_cycle(4.0, rate=float(stored.meta["sample_rate"].split()[0]))
+    fresh = with_table3_comparison(delta_cycle(4.0, rate=float(stored.meta["sample_rate"].split()[0])))
     old, new = cycle_columns(stored), cycle_columns(fresh)
     assert list(old) == list(new)
     for name in old:
@@ -191,3 +191,12 @@ def test_k_a_plane_engine_agrees_with_the_time_domain_margins_on_the_delta_cycle
             for name, key in (("M_v", "m_v"), ("M_tau_rated", "m_tau_rated"), ("M_tau_peak", "m_tau_peak")):
                 assert getattr(table, key)[p, g] == pytest.approx(ours[label][name][j], rel=1e-9)
     assert list(serves_every_axis(sizing)) == [False, False, True, True, True]
+
+
+def test_mechanics_makes_cycles_and_knows_no_sizing():
+    """No module of app/mechanics imports the engine: sizing a cycle is a study above both."""
+    import re
+
+    for path in (PROJECT_ROOT / "app" / "mechanics").glob("*.py"):
+        assert not re.search(r"^\s*(from|import) app\.(engine|studies)\b", path.read_text(),
+                             re.MULTILINE), path.name
