@@ -19,12 +19,20 @@ from textual.widgets import Static
 
 from app.model.errors import KaplaneError
 from app.tui.screens.base import StudyScreen
-from app.tui.screens.dialogs import ConfirmDialog, ErrorDialog, InputDialog
+from app.tui.screens.dialogs import ChoiceDialog, ConfirmDialog, ErrorDialog, InputDialog
 from app.tui.widgets.footer import KeysFooter
 from app.tui.widgets.titlebar import TitleBar
 
 if TYPE_CHECKING:
     from app.model.measurement import TraceReading
+
+
+#: An example value per catalogue field for the edit prompt, in the field's own kind of unit.
+FIELD_EXAMPLES = {"J_m": "2.7e-5 kg*m**2", "J_t": "0.07e-4 kg*m**2", "omega_max": "6000 rpm",
+                  "n1max": "6000 rpm", "n1N": "3000 rpm", "tau_rated": "0.8 N*m",
+                  "tau_max": "2 N*m", "T2max": "40 N*m", "T2N": "20 N*m", "ratio": "9",
+                  "efficiency": "0.9 (no unit)", "efficiency_reverse": "0.85 (no unit)",
+                  "voltage": "230 V", "thermal_time_constant": "20 min", "peak_time_limit": "2 s"}
 
 
 def _commands_provider():
@@ -57,6 +65,7 @@ class KaplaneApp(App):
 
     CSS_PATH = "app.tcss"
     TITLE = "kaplane"
+    NOTIFICATION_TIMEOUT = 3
     COMMANDS = App.COMMANDS | {_commands_provider}
     BINDINGS = [
         Binding("e,f2", "edit", "Edit", id="edit.cell",
@@ -337,7 +346,10 @@ class KaplaneApp(App):
                     self.apply_edit(SetField(target.section, target.index, target.field,
                                              parse_cell(text)))
             value = entry.get(target.field)
-            self.push_screen(InputDialog(f"{name}.{target.field} (units welcome, e.g. 0.8 N*m)",
+            example = FIELD_EXAMPLES.get(target.field)
+            hint = f"e.g. {example}" if example else "units welcome"
+            self.push_screen(InputDialog(f"{name}.{target.field} ({hint}; now: "
+                                         f"{'none' if value is None else value})",
                                          "" if value is None else str(value)), done)
             return
 
@@ -351,8 +363,9 @@ class KaplaneApp(App):
             self.apply_edit(SetField(target.section, target.index, field.strip(),
                                      parse_cell(value)))
         fields = ", ".join(k for k in entry if k not in ("id",))
-        self.push_screen(InputDialog(f"{name}: field = value  ({fields})",
-                                     placeholder="tau_rated = 0.9 N*m"), done_pair)
+        self.push_screen(InputDialog(f"{name}: type field = value (fields: {fields})",
+                                     placeholder="field = value, for example: tau_rated = 0.9 N*m"),
+                         done_pair)
 
     def action_add_entry(self) -> None:
         from app.model.catalog_edit import AddEntry
@@ -451,7 +464,10 @@ class KaplaneApp(App):
                 self.notify(f"Redone: {edit.describe()}")
 
     # --- files ----------------------------------------------------------------------------
-    def action_save(self, path: str | None = None, force: bool = False) -> None:
+    def action_save(self, path: str | None = None, force: bool = False,
+                    then_quit: bool = False) -> None:
+        """Save the catalogue (asking before overwriting a file changed on disk); with
+        `then_quit`, quit once it is written."""
         from app.model.catalog_edit import SaveConflict
 
         if not self._require_session():
@@ -461,7 +477,7 @@ class KaplaneApp(App):
         except SaveConflict as exc:
             def answer(yes: bool | None) -> None:
                 if yes:
-                    self.action_save(path, force=True)
+                    self.action_save(path, force=True, then_quit=then_quit)
             self.push_screen(ConfirmDialog(f"{exc.path} changed on disk since it was loaded "
                                            "(or already exists). Overwrite it?"), answer)
             return
@@ -470,6 +486,8 @@ class KaplaneApp(App):
             return
         self._update_title()
         self.notify(f"Saved {written}")
+        if then_quit:
+            self.exit()
 
     def action_save_as(self) -> None:
         if self._require_session():
@@ -620,10 +638,14 @@ class KaplaneApp(App):
 
     def action_quit_study(self) -> None:
         if self.session is not None and self.session.editor.dirty:
-            def answer(yes: bool | None) -> None:
-                if yes:
+            def answer(choice: str | None) -> None:
+                if choice == "save":
+                    self.action_save(then_quit=True)
+                elif choice == "quit":
                     self.exit()
-            self.push_screen(ConfirmDialog("The catalogue has unsaved edits. Quit without saving?",
-                                           "Quit", "Stay"), answer)
+            self.push_screen(ChoiceDialog("The catalogue has unsaved edits.",
+                                          (("save", "s", "Save and quit"),
+                                           ("quit", "y", "Quit without saving"),
+                                           ("stay", "n", "Stay"))), answer)
             return
         self.exit()

@@ -1,5 +1,7 @@
-"""The command palette (Ctrl+P): every key-bound action active on the screen, by its name, plus
-the few actions that have no key (open a specific kind of file, save as, add a cycle variant)."""
+"""The command palette (Ctrl+P): every key-bound action of ours active on the screen, by its name
+(the app's first, then the screen's, then the focused widget's: it opens on "Edit", not on
+Textual's "Cursor up"), plus the few actions that have no key (open a specific kind of file,
+save as, add a cycle variant)."""
 
 from __future__ import annotations
 
@@ -24,7 +26,9 @@ class KaplaneCommands(Provider):
     def _commands(self) -> list[tuple[str, str, str, object]]:
         seen: set[tuple[str, str]] = set()
         out = []
-        for active in self.screen.active_bindings.values():
+        rank = {self.app: 0, self.screen: 1}
+        ours = [a for a in self.screen.active_bindings.values() if a.binding.id is not None]
+        for active in sorted(ours, key=lambda a: rank.get(a.node, 2)):
             b = active.binding
             if not b.description or (b.action, b.description) in seen:
                 continue

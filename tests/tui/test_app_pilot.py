@@ -7,7 +7,7 @@ from driving import drive, sheet_on, type_text, until
 from app.engine.timedomain import pair_trace
 from app.model.catalog import load_catalog
 from app.model.cycle import load_cycle
-from app.tui.screens.dialogs import ConfirmDialog, ErrorDialog, InputDialog
+from app.tui.screens.dialogs import ChoiceDialog, ConfirmDialog, ErrorDialog, InputDialog
 from app.tui.screens.feasibility import FeasibilityScreen
 from app.tui.screens.triage import TriageScreen
 from app.tui.widgets.plot import PlotView
@@ -181,19 +181,27 @@ def test_save_asks_before_overwriting_a_file_changed_on_disk(study):
     drive(study, scenario)
 
 
-def test_quit_with_unsaved_edits_asks(study):
+def test_quit_with_unsaved_edits_asks_and_can_save_first(study):
+    _, catalog_path = study
+
     async def scenario(app, pilot):
         await pilot.press("A")
         assert await until(pilot, lambda: app.session.editor.dirty)
         await pilot.press("q")
-        assert await until(pilot, lambda: isinstance(app.screen, ConfirmDialog))
+        assert await until(pilot, lambda: isinstance(app.screen, ChoiceDialog))
         await pilot.press("n")
         assert await until(pilot, lambda: isinstance(app.screen, TriageScreen))
         await pilot.press("ctrl+q")
-        assert await until(pilot, lambda: isinstance(app.screen, ConfirmDialog))
-        await pilot.press("n")
+        assert await until(pilot, lambda: isinstance(app.screen, ChoiceDialog))
+        await pilot.press("escape")
         assert await until(pilot, lambda: isinstance(app.screen, TriageScreen))
+        assert app.is_running and "PDS1-copy" not in catalog_path.read_text()
+        await pilot.press("q")
+        assert await until(pilot, lambda: isinstance(app.screen, ChoiceDialog))
+        await pilot.press("s")  # save and quit
+        assert await until(pilot, lambda: not app.is_running)
     drive(study, scenario)
+    assert [p.id for p in load_catalog(catalog_path).pds][:2] == ["PDS1", "PDS1-copy"]
 
 
 def test_opening_a_bad_file_shows_the_dialog_and_keeps_the_study(study, tmp_path):
@@ -249,6 +257,7 @@ def test_help_lists_every_key_and_the_palette_offers_them(study):
         titles = [c[0] for c in provider._commands()]
         for wanted in ("Edit", "Undo", "Save", "Export PNG", "Open file", "Save catalogue as…"):
             assert wanted in titles
+        assert titles[0] == "Edit" and "Cursor up" not in titles  # the app's actions first
         await pilot.press("question_mark")
         assert await until(pilot, lambda: type(app.screen).__name__ == "HelpScreen")
         shown = help_renderable(app.screen.current)

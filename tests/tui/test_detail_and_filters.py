@@ -71,3 +71,16 @@ def test_detail_of_a_pair_shows_its_headroom_checked_on_the_motor_trace():
     rms = np.sqrt(np.sum(s.cycle.weights * tau_m ** 2) / s.cycle.period)
     assert rms == pytest.approx(pds.tau_rated, rel=1e-6)
     assert not any(x.startswith("headroom") for x in detail_lines(s, p))  # no pair, no headroom
+
+
+def test_detail_names_margins_as_the_sheet_does(study):
+    from app.tui.sheets import MARGIN_NAMES
+
+    cycle_path, catalog_path = study
+    s = Session.open([cycle_path], catalog_path)
+    lines = detail_lines(s, 0)
+    pair_lines = [x for x in lines if "worst margin" in x]
+    assert len(pair_lines) == len(s.catalog.transmissions)
+    for line in pair_lines:
+        assert "(limited by " in line and line.split("(limited by ")[1][:-1] in MARGIN_NAMES.values()
+    assert not any(key in "\n".join(lines) for key in MARGIN_NAMES if key.startswith("m_"))

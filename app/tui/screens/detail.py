@@ -10,7 +10,7 @@ from textual.containers import VerticalScroll
 from textual.widgets import Static
 
 from app.tui.screens.base import StudyScreen
-from app.tui.sheets import MARGIN_GLYPHS, margin_kind, ratio_range_text
+from app.tui.sheets import MARGIN_GLYPHS, MARGIN_NAMES, margin_kind, ratio_range_text
 from app.tui.widgets.footer import KeysFooter
 from app.tui.widgets.titlebar import TitleBar
 
@@ -60,7 +60,9 @@ def detail_lines(session, p: int, t: int | None = None) -> list[str]:
     for k, tr in enumerate(s.catalog.transmissions):
         w = table.worst[p, k]
         mark = MARGIN_GLYPHS[margin_kind(w)]
-        head = f"  {mark} {tr.id:<10} i_t={tr.ratio:<6g} worst margin {w:.3g} ({table.limiting(p, k)})"
+        limit = table.limiting(p, k)
+        head = (f"  {mark} {tr.id:<10} i_t={tr.ratio:<6g} worst margin {w:.3g} "
+                f"(limited by {MARGIN_NAMES.get(limit, limit)})")
         lines.append(("▶" if k == t else " ") + head[1:])
         for reason in table.reasons(p, k):
             lines.append(f"      – {reason}")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Callable
 
+from textual import events
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -53,6 +54,32 @@ class ConfirmDialog(ModalScreen[bool]):
 
     def action_answer(self, value: bool) -> None:
         self.dismiss(value)
+
+
+class ChoiceDialog(ModalScreen[str | None]):
+    """A question with a few answers, each a button with its key (Esc: the last answer)."""
+
+    def __init__(self, question: str, choices: tuple[tuple[str, str, str], ...]) -> None:
+        """`choices`: (answer, key, button label), the first the default button."""
+        super().__init__()
+        self.question, self.choices = question, choices
+
+    def compose(self) -> ComposeResult:
+        with Vertical(classes="dialog"):
+            yield Static(self.question, classes="dialog-body", markup=False)
+            with Horizontal(classes="dialog-buttons"):
+                for i, (answer, key, label) in enumerate(self.choices):
+                    yield Button(f"{label} ({key})", id=f"choice-{answer}",
+                                 variant="primary" if i == 0 else "default")
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        self.dismiss(event.button.id.removeprefix("choice-"))
+
+    def on_key(self, event: events.Key) -> None:
+        keys = {key: answer for answer, key, _ in self.choices} | {"escape": self.choices[-1][0]}
+        if event.key in keys:
+            event.stop()
+            self.dismiss(keys[event.key])
 
 
 class InputDialog(ModalScreen[str | None]):
