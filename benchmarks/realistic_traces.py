@@ -502,6 +502,10 @@ EXTRA_TRANSMISSIONS = (
 )
 
 
+#: Rows per second of the single axes' fine cycles (their truth is exact between rows anyway).
+FINE_RATE = 4000.0
+
+
 def bench_catalog(paper: Catalog, datasheets: Catalog) -> Catalog:
     """The paper's and the datasheets' entries with `EXTRA_TRANSMISSIONS`, as one catalogue."""
     return Catalog("realistic benchmark", paper.pds + datasheets.pds,
@@ -525,19 +529,20 @@ def machines(catalog: Catalog, cycles_dir) -> dict[str, Machine]:
     delta4 = load_cycle(f"{cycles_dir}/delta-payload-4kg.yaml")
     belt = single_axis("belt", Mechanism("belt", 0.03, 2.0e-4, 8.0, viscous=5.0),
                        there_and_back(0.6, 0.5, 0.2, "s-curve", accel_fraction=0.3,
-                                      jerk_fraction=0.3), 2000.0, "x")
+                                      jerk_fraction=0.3), FINE_RATE, "x")
     screw = single_axis("ball-screw", Mechanism("ball-screw", 0.02 / (2 * math.pi), 4.5e-5, 6.0,
                                                 lifted_mass=6.0, viscous=40.0),
                         there_and_back(-0.15, 0.25, 0.1, "s-curve", accel_fraction=0.3,
-                                       jerk_fraction=0.3), 2000.0, "z")
+                                       jerk_fraction=0.3), FINE_RATE, "z")
     table = single_axis("indexing-table", Mechanism("rotary-table", 1.0, 0.0, 1.8, viscous=0.4),
-                        (Move(0.30, math.pi / 4, "cycloidal"), Move(0.45)), 1000.0, "table")
+                        (Move(0.30, math.pi / 4, "cycloidal"), Move(0.45)), FINE_RATE, "table")
     lift = single_axis("lift", Mechanism("lift", 0.04, 0.012, 60.0, lifted_mass=10.0,
                                          viscous=20.0),
                        there_and_back(0.8, 1.2, 0.5, "s-curve", accel_fraction=0.25,
                                       jerk_fraction=0.25),
-                       1000.0, "lift")
-    joint = zero_torque_cycle("joint", there_and_back(1.2, 0.8, 0.3, "polynomial-345"), 1000.0)
+                       FINE_RATE, "lift")
+    joint = zero_torque_cycle("joint", there_and_back(1.2, 0.8, 0.3, "polynomial-345"),
+                              FINE_RATE)
     return {
         "delta-2kg": spline_machine(delta2, pds("PDS4"), tr("G9")),
         "delta-4kg-eta_r": spline_machine(delta4, pds("PDS4"), tr("G9R")),

@@ -1,0 +1,471 @@
+"""The diagnosis on realistic traces made by an independent generator (issue 9, item 8).
+
+Each case draws a machine (the delta robot's 3 axes, or one of five single axes), a recording
+(rate, length, start, jitter, dropped samples, white or AR(1) noise, quantisation, speed noise,
+a period error; the truth made from a fine cycle, the diagnosis given it or every 2nd row, or in
+the dense controls a cycle 4-8 times sparser than the trace) and per axis 0-3 hidden
+effects (kind, load or motor side, size 0.5-20 σ of the residual it causes, smoothing speeds) by
+benchmarks/realistic_traces.py, runs `app.diagnose.study.diagnose` and scores every axis against
+the truth: effect set exactly right / superset / subset / wrong / ambiguous, where a torque-
+constant error, exactly equivalent to efficiency + rotor inertia, is right when called ambiguous;
+the side of each two-sided effect (right / "either" / wrong, "either" being right when the trace
+cannot tell); the final residual in σ; false alarms on the controls; the time per case.
+
+Targets (issue 9): ≥ 95 % exactly right on axes whose effects are all ≥ 3 σ, ≤ 1 % false alarms
+on control axes, final residual ≤ 1.2 σ on right answers, < 2 s per 3-axis 150,000-sample case.
+
+Run: python benchmarks/diagnose_realistic.py [--cases N] [--seed S] [--quick] [--json out.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from app.diagnose.effects import EFFECTS  # noqa: E402  (the effect ids only)
+from app.diagnose.study import diagnose  # noqa: E402
+from app.model.catalog import Catalog, load_catalog  # noqa: E402
+from benchmarks.realistic_traces import (OUT_OF_LIBRARY, SIDES, Hidden, Machine,  # noqa: E402
+                                         Recording, bench_catalog, machines, record,
+                                         side_evidence)
+
+#: The kinds drawn as hidden effects (the out-of-library ones only in their own cases).
+KINDS = ("coulomb", "viscous", "stribeck", "inertia", "payload", "static", "efficiency", "offset",
+         "kt", "delay", "cogging")
+#: Effects at least this many σ count for the "exactly right" target.
+STRONG = 3.0
+#: χ² of the side evidence above which the trace can tell the side (5 σ).
+SIDE_TELLS = 25.0
+LONG_SAMPLES = 150_000
+TARGETS = {"exact": 0.95, "false_alarms": 0.01, "residual": 1.2, "seconds": 2.0}
+
+
+# --- what the diagnosis should say: the one place that knows the result interface ----------
+
+def expected(kind: str, side: str, ids: Sequence[str]) -> tuple[str | None, str]:
+    """The effect id the diagnosis should report for a true kind and side, and the side it
+    should give; None for an out-of-library effect (it should say "unexplained"). A constant
+    offset and a static-load error are `offset` and `static` where the library has them, both
+    `gravity` before."""
+    if kind in OUT_OF_LIBRARY:
+        return None, side
+    if kind in ("offset", "static") and kind not in ids:
+        return "gravity", side
+    return kind, side
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What the diagnosis said on one axis, read from its `AxisResult`."""
+
+    selected: frozenset[str]
+    ambiguous: tuple[frozenset[str], ...]
+    unexplained: bool
+    sides: Mapping[str, str]
+    residual: float
+    ladder_rms: tuple[float, ...] = ()
+
+
+def verdict(result: Any) -> Verdict:
+    """The verdict of an `AxisResult` (sides only when the interface gives them)."""
+    ladder = tuple(step.rms for step in result.ladder)
+    final = ladder[-1] if ladder else result.figures.rms
+    return Verdict(frozenset(result.selected), tuple(frozenset(a.effects) for a in result.ambiguous),
+                   bool(result.unexplained), dict(getattr(result, "sides", {}) or {}), final,
+                   ladder)
+
+
+# --- cases ----------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Case:
+    """One benchmark case: machine, recording, hidden effects with their asked sizes, the
+    coarseness of the cycle given to the diagnosis, the efficiency mode and its family."""
+
+    index: int
+    family: str
+    machine: str
+    recording: Recording
+    hidden: Mapping[str, tuple[Hidden, ...]]
+    sizes: Mapping[str, tuple[float, ...]]
+    coarse: int
+    mode: str = "power-flow"
+
+
+def kinds_for(machine: Machine, axis: str) -> list[str]:
+    """The kinds that make physical sense on that axis of that machine."""
+    state = machine.axes[axis].state(machine.cycle.t[:1])
+    has_load = bool(np.any(machine.cycle.axis(axis).tau != 0))
+    vertical = state.dtau_dpayload is not None
+    out = []
+    for k in KINDS:
+        if k == "payload" and not vertical:
+            continue
+        if k == "static" and not (vertical and has_load):
+            continue
+        if k in ("efficiency", "kt") and not has_load:
+            continue
+        out.append(k)
+    return out
+
+
+def draw_hidden(rng: np.random.Generator, machine: Machine, axis: str, kind: str, rate: float
+                ) -> Hidden:
+    """One hidden effect of that kind with a random side and shape (unit-free amplitude 1)."""
+    side = str(rng.choice(SIDES[kind]))
+    i = machine.transmission.ratio
+    omega_l = float(np.max(np.abs(machine.cycle.axis(axis).omega)))
+    peak = omega_l * (i if side == "motor" else 1.0)
+    sign = float(rng.choice([-1.0, 1.0]))
+    if kind in ("coulomb", "stribeck"):
+        p = {"F": 1.0} if kind == "coulomb" else {"F_s": 1.0,
+                                                   "omega_s": float(rng.uniform(0.08, 0.4)) * peak}
+        p["eps"] = float(np.exp(rng.uniform(np.log(0.003), np.log(0.05)))) * peak
+        p["atan"] = float(rng.random() < 0.3)
+    elif kind == "viscous":
+        p = {"b": 1.0}
+    elif kind == "inertia":
+        p = {"dJ": sign}
+    elif kind == "payload":
+        p = {"dm": sign}
+    elif kind == "static":
+        p = {"scale": 0.1 * sign}
+    elif kind == "efficiency":
+        p = {"loss": 0.05}
+    elif kind == "offset":
+        p = {"tau_0": sign}
+    elif kind == "kt":
+        p = {"k": 0.05 * sign}
+    elif kind == "delay":
+        p = {"d": 1e-3}
+    elif kind == "cogging":
+        nyquist = 0.8 * np.pi * rate / (omega_l * i)
+        orders = [n for n in (2, 3, 4, 6, 8, 12, 24) if n <= 0.5 * nyquist] or [1]
+        p = {"A": 1.0, "order": float(rng.choice(orders)), "phase": float(rng.uniform(-np.pi, np.pi))}
+    elif kind == "bump":
+        theta = machine.axes[axis].state(machine.cycle.t).theta
+        lo, hi = float(np.min(theta)), float(np.max(theta))
+        p = {"F_b": 1.0, "theta_0": float(rng.uniform(lo + 0.2 * (hi - lo), hi - 0.2 * (hi - lo))),
+             "width": 0.04 * (hi - lo), "eps": 0.01 * omega_l}
+    elif kind == "backlash":
+        p = {"gap": 0.02}
+    else:
+        raise ValueError(kind)
+    return Hidden(kind, side, p)
+
+
+def draw_recording(rng: np.random.Generator, machine: Machine, seed: int, long: bool,
+                   dense: bool) -> tuple[Recording, int]:
+    """A recording (rate, length, start, timing defects, noise colour, quantum, speed noise) and
+    the factor by which the diagnosis' cycle is coarser than the fine one: for a `dense` case the
+    trace is 4-8 times denser than that cycle, else the cycle is the fine one or every 2nd row."""
+    period = machine.cycle.period
+    fine = (machine.cycle.t.size - 1) / period
+    if dense:
+        rate = float(rng.choice([4000.0, 8000.0]))
+        coarse = max(1, int(round(fine * float(rng.integers(4, 9)) / rate)))
+    else:
+        rate = float(rng.choice([1000.0, 2000.0, 4000.0, 8000.0]))
+        coarse = int(rng.choice([1, 1, 2]))
+    samples = LONG_SAMPLES if long else int(min(rng.uniform(2.5, 12.5) * period * rate, 60_000))
+    samples = max(samples, int(2.2 * period * rate))
+    noise = float(np.exp(rng.uniform(np.log(0.002), np.log(0.01)))) * machine.pds.tau_rated
+    rec = Recording(
+        rate=rate, samples=samples, start=float(rng.uniform(0.0, period)),
+        period_error=float(rng.normal(0.0, 1e-4)), jitter=float(rng.choice([0.0, 0.02, 0.1, 0.3])),
+        dropped=float(rng.choice([0.0, 0.002, 0.02])), burst=int(rng.choice([0, 0, 20, 200])),
+        noise=noise, rho=0.0 if rng.random() < 0.5 else float(rng.uniform(0.2, 0.9)),
+        quantum=float(rng.choice([0.0, 0.0, 0.5, 2.0])) * noise,
+        speed_noise=float(rng.choice([0.0, 1e-3, 3e-3])), seed=seed)
+    return rec, coarse
+
+
+def draw_case(index: int, family: str, rng: np.random.Generator, machines_: Mapping[str, Machine]
+              ) -> Case:
+    """A case of a family: control (no effect), long/dense control, effects, out-of-library."""
+    names = sorted(machines_)
+    if family == "long-control":
+        name = str(rng.choice([n for n in names if n.startswith("delta")]))
+    else:
+        name = str(rng.choice(names))
+    m = machines_[name]
+    rec, coarse = draw_recording(rng, m, int(rng.integers(1 << 31)), family == "long-control",
+                                 family == "dense-control")
+    hidden, sizes = {}, {}
+    for axis in m.axes:
+        if family == "effects":
+            kinds = kinds_for(m, axis)
+            n = int(rng.integers(1, 4))
+            chosen = [str(k) for k in rng.choice(kinds, size=min(n, len(kinds)), replace=False)]
+        elif family == "out-of-library":
+            chosen = [str(rng.choice(OUT_OF_LIBRARY))]
+        else:
+            chosen = []
+        hidden[axis] = tuple(draw_hidden(rng, m, axis, k, rec.rate) for k in chosen)
+        sizes[axis] = tuple(float(np.exp(rng.uniform(np.log(0.5), np.log(20.0))))
+                            for _ in chosen)
+    mode = "paper" if rng.random() < 0.1 else "power-flow"
+    return Case(index, family, name, rec, hidden, sizes, coarse, mode)
+
+
+def plan(cases: int, seed: int, machines_: Mapping[str, Machine]) -> list[Case]:
+    """`cases` cases: at least 100 controls when there are 200 cases or more (a fifth of them
+    150,000-sample delta traces, a fifth 4-8 times denser than the cycle), a tenth out of
+    library, the rest with 1-3 effects per axis."""
+    rng = np.random.default_rng(seed)
+    controls = max(100, int(0.45 * cases)) if cases >= 200 else int(round(0.45 * cases))
+    out_of_library = int(round(0.1 * cases))
+    families = (["long-control"] * (controls // 5) + ["dense-control"] * (controls // 5)
+                + ["control"] * (controls - 2 * (controls // 5))
+                + ["out-of-library"] * out_of_library
+                + ["effects"] * max(cases - controls - out_of_library, 0))
+    families = [families[k] for k in rng.permutation(len(families))]
+    return [draw_case(k, f, rng, machines_) for k, f in enumerate(families)]
+
+
+# --- scoring ----------------------------------------------------------------------------------
+
+@dataclass
+class AxisScore:
+    """One axis scored against its truth."""
+
+    case: int
+    family: str
+    machine: str
+    axis: str
+    truth: list[str]
+    sizes: list[float]
+    reported: list[str]
+    ambiguous: list[list[str]]
+    unexplained: bool
+    category: str
+    residual_sigma: float
+    sides: list[str] = field(default_factory=list)
+    seconds: float = 0.0
+
+
+def categorise(truth: Sequence[tuple[str | None, str]], v: Verdict) -> str:
+    """exact / ambiguous-ok / superset / subset / wrong / ambiguous, or clean / false-alarm on a
+    control. A kt truth (≡ efficiency + rotor inertia) is `ambiguous-ok` when kt is in an
+    ambiguous group and the rest is exactly right."""
+    if not truth:
+        return "false-alarm" if (v.selected or v.ambiguous or v.unexplained) else "clean"
+    want = {eid for eid, _ in truth if eid is not None}
+    want_unexplained = any(eid is None for eid, _ in truth)
+    if "kt" in want and v.unexplained == want_unexplained and len(v.ambiguous) == 1 \
+            and "kt" in v.ambiguous[0] and v.selected == frozenset(want - {"kt"}):
+        return "ambiguous-ok"
+    if v.ambiguous:
+        return "ambiguous"
+    got = set(v.selected) | ({"unexplained"} if v.unexplained else set())
+    want |= {"unexplained"} if want_unexplained else set()
+    if got == want:
+        return "exact"
+    if got > want:
+        return "superset"
+    if got < want:
+        return "subset"
+    return "wrong"
+
+
+def side_scores(truth: Sequence[tuple[str | None, str]], tells: Sequence[bool], v: Verdict
+                ) -> list[str]:
+    """For each two-sided truth effect the diagnosis found: right, either-ok (the trace cannot
+    tell), either (it could), wrong, or n/a (the result gives no sides)."""
+    out = []
+    for (eid, side), can_tell in zip(truth, tells):
+        if eid is None or eid not in v.selected or eid not in SIDES or len(SIDES[eid]) < 2:
+            continue
+        said = v.sides.get(eid)
+        if said is None:
+            out.append("n/a")
+        elif said == "either":
+            out.append("either" if can_tell else "either-ok")
+        else:
+            out.append("right" if said == side else "wrong")
+    return out
+
+
+def run_case(case: Case, machines_: Mapping[str, Machine], catalog: Catalog
+             ) -> tuple[list[AxisScore], Any]:
+    """Generate the case's trace, diagnose it against the coarse cycle, score every axis."""
+    m = machines_[case.machine]
+    made = record(m, case.hidden, case.recording, case.sizes, case.mode)
+    cycle = m.coarse(case.coarse) if case.coarse > 1 else m.cycle
+    start = time.perf_counter()
+    d = diagnose(cycle, catalog, m.pds.id, m.transmission.id, made.trace, mode=case.mode)
+    seconds = time.perf_counter() - start
+    ids = tuple(EFFECTS)
+    scores = []
+    for name, truth in made.axes.items():
+        want = [expected(h.kind, h.side, ids) for h in truth.hidden]
+        tells = [side_evidence(m, name, made.s, h, made.sigma, case.mode) >= SIDE_TELLS
+                 for h in truth.hidden]
+        v = verdict(d.axis(name).result)
+        scores.append(AxisScore(case.index, case.family, case.machine, name,
+                                [f"{h.kind}@{h.side}" for h in truth.hidden],
+                                [round(g, 3) for g in truth.sizes], sorted(v.selected),
+                                [sorted(a) for a in v.ambiguous], v.unexplained,
+                                categorise(want, v), v.residual / made.sigma,
+                                side_scores(want, tells, v), seconds))
+    return scores, d
+
+
+def smoke(seed: int = 7) -> list[tuple[Case, list[AxisScore], Any]]:
+    """Three small cases (a control, a load-side case, an out-of-library case) in a few seconds,
+    for a test: the case, its scores and the `Diagnosis`."""
+    catalog, ms = setting()
+    out = []
+    for family, name in (("control", "belt"), ("effects", "indexing-table"),
+                         ("out-of-library", "ball-screw")):
+        rng = np.random.default_rng(seed)
+        case = draw_case(len(out), family, rng, {name: ms[name]})
+        case = Case(case.index, family, name, Recording(**{**asdict(case.recording),
+                                                           "samples": 12_000, "rate": 2000.0}),
+                    case.hidden, case.sizes, case.coarse, "power-flow")
+        scores, d = run_case(case, ms, catalog)
+        out.append((case, scores, d))
+    return out
+
+
+def setting() -> tuple[Catalog, dict[str, Machine]]:
+    """The benchmark's catalogue and machines."""
+    catalog = bench_catalog(load_catalog(ROOT / "catalogs" / "paper.yaml"),
+                            load_catalog(ROOT / "catalogs" / "datasheets.yaml"))
+    return catalog, machines(catalog, ROOT / "cycles")
+
+
+# --- the report -------------------------------------------------------------------------------
+
+EFFECT_COLUMNS = ("exact", "ambiguous-ok", "superset", "subset", "wrong", "ambiguous")
+
+
+def group_of(s: AxisScore) -> str:
+    if not s.truth:
+        return "controls"
+    if s.family == "out-of-library":
+        return "out of library"
+    return f"effects >= {STRONG:g} sigma" if min(s.sizes) >= STRONG else f"some < {STRONG:g} sigma"
+
+
+def summary(scores: Sequence[AxisScore]) -> dict[str, Any]:
+    """Confusion counts per group, side scores, residuals, times and the targets."""
+    groups: dict[str, dict[str, int]] = {}
+    for s in scores:
+        g = groups.setdefault(group_of(s), {})
+        g[s.category] = g.get(s.category, 0) + 1
+    strong = [s for s in scores if s.truth and s.family != "out-of-library"
+              and min(s.sizes) >= STRONG]
+    right = [s for s in scores if s.category in ("exact", "ambiguous-ok")]
+    controls = [s for s in scores if not s.truth]
+    alarms = [s for s in controls if s.category == "false-alarm"]
+    long_times = {s.case: s.seconds for s in scores if s.family == "long-control"}
+    sides: dict[str, int] = {}
+    for s in scores:
+        for x in s.sides:
+            sides[x] = sides.get(x, 0) + 1
+    exact_share = (sum(s.category in ("exact", "ambiguous-ok") for s in strong) / len(strong)
+                   if strong else math.nan)
+    residuals = [s.residual_sigma for s in right]
+    worst = max(residuals) if residuals else math.nan
+    alarm_share = len(alarms) / len(controls) if controls else math.nan
+    slowest = max(long_times.values()) if long_times else math.nan
+    case_times = sorted({s.case: s.seconds for s in scores}.values())
+    return {
+        "groups": groups, "sides": sides,
+        "exact_share_strong": exact_share, "strong_axes": len(strong),
+        "false_alarm_share": alarm_share, "control_axes": len(controls),
+        "false_alarms": [(s.case, s.machine, s.axis, s.reported, s.ambiguous, s.unexplained)
+                         for s in alarms],
+        "residual_right_max": worst,
+        "residual_right_median": float(np.median(residuals)) if residuals else math.nan,
+        "seconds_long_max": slowest, "long_cases": len(long_times),
+        "seconds_median": float(np.median(case_times)) if case_times else math.nan,
+        "targets": {"exact": exact_share >= TARGETS["exact"],
+                    "false_alarms": alarm_share <= TARGETS["false_alarms"],
+                    "residual": worst <= TARGETS["residual"],
+                    "seconds": slowest < TARGETS["seconds"]},
+    }
+
+
+def print_report(scores: Sequence[AxisScore], result: Mapping[str, Any], cases: int,
+                 wall: float) -> None:
+    print(f"{cases} cases, {len(scores)} axes, {wall:.0f} s")
+    head = f"{'axes':<22}{'n':>5}" + "".join(f"{c:>14}" for c in EFFECT_COLUMNS)
+    print(head)
+    for name in (f"effects >= {STRONG:g} sigma", f"some < {STRONG:g} sigma", "out of library"):
+        g = result["groups"].get(name, {})
+        n = sum(g.values())
+        print(f"{name:<22}{n:>5}" + "".join(f"{g.get(c, 0):>14}" for c in EFFECT_COLUMNS))
+    g = result["groups"].get("controls", {})
+    print(f"{'controls':<22}{sum(g.values()):>5}{g.get('clean', 0):>14} clean"
+          f"{g.get('false-alarm', 0):>9} false alarms")
+    wrong = {}
+    for s in scores:
+        if s.truth and s.category not in ("exact", "ambiguous-ok"):
+            for t in s.truth:
+                wrong[t] = wrong.get(t, 0) + 1
+    if wrong:
+        print("truth effects on axes not right: " + ", ".join(
+            f"{k} {v}" for k, v in sorted(wrong.items(), key=lambda x: -x[1])))
+    sides = result["sides"]
+    if sides:
+        print("side of two-sided effects found: " + ", ".join(f"{k} {v}" for k, v in
+                                                            sorted(sides.items())))
+    r = result
+    t = r["targets"]
+    yes = {True: "met", False: "NOT met"}
+    print(f"exactly right on effects >= {STRONG:g} sigma: {100 * r['exact_share_strong']:.1f} % of "
+          f"{r['strong_axes']} axes (target >= {100 * TARGETS['exact']:.0f} %): {yes[t['exact']]}")
+    print(f"false alarms on controls: {100 * r['false_alarm_share']:.1f} % of {r['control_axes']} "
+          f"axes (target <= {100 * TARGETS['false_alarms']:.0f} %): {yes[t['false_alarms']]}")
+    print(f"final residual on right answers: median {r['residual_right_median']:.3f} sigma, max "
+          f"{r['residual_right_max']:.3f} sigma (target <= {TARGETS['residual']:g}): "
+          f"{yes[t['residual']]}")
+    print(f"time: median {r['seconds_median']:.2f} s per case; 3-axis {LONG_SAMPLES}-sample cases "
+          f"({r['long_cases']}): max {r['seconds_long_max']:.2f} s (target < "
+          f"{TARGETS['seconds']:g} s): {yes[t['seconds']]}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cases", type=int, default=240)
+    parser.add_argument("--seed", type=int, default=2026)
+    parser.add_argument("--quick", action="store_true", help="40 cases (a few minutes)")
+    parser.add_argument("--json", metavar="OUT", help="write every axis score and the summary")
+    args = parser.parse_args(argv)
+    cases = 40 if args.quick else args.cases
+    catalog, ms = setting()
+    wall = time.perf_counter()
+    scores: list[AxisScore] = []
+    for case in plan(cases, args.seed, ms):
+        got, _ = run_case(case, ms, catalog)
+        scores.extend(got)
+        bad = [f"{s.axis}:{s.category}" for s in got if s.category not in ("exact", "clean",
+                                                                           "ambiguous-ok")]
+        print(f"case {case.index:>3} {case.family:<15} {case.machine:<16} "
+              f"{got[0].seconds:5.2f} s " + " ".join(bad), file=sys.stderr)
+    wall = time.perf_counter() - wall
+    result = summary(scores)
+    print_report(scores, result, cases, wall)
+    if args.json:
+        Path(args.json).write_text(json.dumps({"summary": result,
+                                               "axes": [asdict(s) for s in scores]}, indent=1,
+                                              default=str))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
