@@ -1,12 +1,12 @@
 name: vertical-pick
-description: Vertical pick-and-insert axis, ball screw 20 mm lead, 6 kg head, 120
+description: Vertical pick-and-insert axis, ball screw 40 mm lead, 6 kg head, 120
   N insertion
 source: kaplane cycle axis cycles/specs/vertical-pick.yaml -o cycles/vertical-pick.csv
 data: vertical-pick.csv
 mechanism:
   kind: ball-screw
-  ratio_m_per_rad: 0.003183098861837907
-  shaft_inertia: 4.5e-05
+  ratio_m_per_rad: 0.006366197723675814
+  shaft_inertia: 9.0e-05
   moving_mass_or_inertia: 6.0
   lifted_mass: 6.0
   coulomb: 15.0

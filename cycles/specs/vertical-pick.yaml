@@ -1,15 +1,16 @@
-# A vertical pick-and-insert axis: ball screw (lead 20 mm) carrying a 6 kg gripper head.
+# A vertical pick-and-insert axis: high-lead ball screw (lead 40 mm) carrying a 6 kg gripper head
+# (a high lead keeps the screw slow and asks for a planetary stage of ratio 3 or 4 on a small servo motor).
 # It goes down 150 mm, presses a part in against 120 N for 0.10 s, comes back up and waits.
 # Regenerate the cycle: kaplane cycle axis cycles/specs/vertical-pick.yaml -o cycles/vertical-pick.csv
 name: vertical-pick
-description: Vertical pick-and-insert axis, ball screw 20 mm lead, 6 kg head, 120 N insertion
+description: Vertical pick-and-insert axis, ball screw 40 mm lead, 6 kg head, 120 N insertion
 axis: z
 mechanism:
   kind: ball-screw
   orientation: vertical
-  lead: "20 mm"
+  lead: "40 mm"
   moving_mass: "6 kg"
-  shaft_inertia: "0.45 kg*cm**2"    # screw 16x20, 0.6 m, plus coupling
+  shaft_inertia: "0.9 kg*cm**2"     # screw 20x40, 0.6 m (0.74 kg*cm**2), plus coupling
   coulomb: "15 N"                   # guides and seals
   viscous: "40 N*s/m"
 motion:

@@ -107,7 +107,7 @@ def test_csv_has_one_header_and_the_same_numbers(capsys, sizing):
 
 
 def test_an_empty_stream_is_a_header_only(capsys):
-    cycle = PROJECT_ROOT / "cycles" / "vertical-pick.yaml"  # no pair of paper.yaml is feasible
+    cycle = PROJECT_ROOT / "cycles" / "indexing-table.yaml"  # no pair of paper.yaml is feasible
     assert main(["size", "--cycle", str(cycle), "--format", "csv", "--feasible-only"]) == 0
     assert capsys.readouterr().out.splitlines() == [",".join(STREAM_KEYS)]
 
@@ -142,3 +142,11 @@ def test_figure_reads_in_plain_digits(value, text):
     assert figure(value) == text
     if math.isfinite(value):  # three significant figures, whatever the layout
         assert float(text.replace(",", "")) == pytest.approx(value, rel=5e-3)
+
+
+def test_the_shipped_vertical_axis_has_feasible_pairs_in_the_datasheets(capsys):
+    """The example pair of cycle and catalogue shows a result (a 40 mm lead asks for i = 3-4)."""
+    cycle = PROJECT_ROOT / "cycles" / "vertical-pick.yaml"
+    assert main(["size", "--cycle", str(cycle), "--catalog", str(CATALOG), "--json"]) == 0
+    pairs = json.loads(capsys.readouterr().out)["axes"][0]["pairs"]
+    assert pairs[0]["feasible"] and {p["ratio"] for p in pairs if p["feasible"]} <= {3.0, 4.0}

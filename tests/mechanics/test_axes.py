@@ -63,13 +63,13 @@ def test_shaft_power_balances_energy_friction_and_process_work(name):
 def test_vertical_pick_holds_its_weight_at_rest_and_feels_the_insertion():
     cycle = axis_cycle(load_axis_spec(SPECS / "vertical-pick.yaml"))
     z = cycle.axis("z")
-    hold = (0.02 / (2 * math.pi)) * 6.0 * 9.81                # r m g = 0.18736 N·m
-    assert hold == pytest.approx(0.187357, abs=1e-6)
+    hold = (0.04 / (2 * math.pi)) * 6.0 * 9.81                # r m g = 0.37471 N·m
+    assert hold == pytest.approx(0.374714, abs=1e-6)
     rest = (cycle.t > 0.62) & (cycle.t < 0.99)
     np.testing.assert_allclose(z.tau[rest], hold, rtol=1e-12)
     np.testing.assert_allclose(z.tau_static[rest], hold, rtol=1e-12)
     pressing = (cycle.t > 0.26) & (cycle.t < 0.34)           # 120 N pushing up, at rest
-    np.testing.assert_allclose(z.tau[pressing], (0.02 / (2 * math.pi)) * (6.0 * 9.81 - 120.0), rtol=1e-12)
+    np.testing.assert_allclose(z.tau[pressing], (0.04 / (2 * math.pi)) * (6.0 * 9.81 - 120.0), rtol=1e-12)
 
 
 def test_indexing_table_peak_torque_by_hand():
