@@ -36,10 +36,13 @@ if str(ROOT) not in sys.path:
 
 from app.diagnose.effects import EFFECTS  # noqa: E402  (the effect ids only)
 from app.diagnose.study import diagnose  # noqa: E402
+from app.engine.timedomain import pair_trace  # noqa: E402
+from app.model.cycle import AxisCycle  # noqa: E402
+from app.model.measurement import PeriodicGrid  # noqa: E402
 from app.model.catalog import Catalog, load_catalog  # noqa: E402
 from benchmarks.realistic_traces import (OUT_OF_LIBRARY, SIDES, Hidden, Machine,  # noqa: E402
-                                         Recording, bench_catalog, machines, record,
-                                         side_evidence)
+                                         Recording, bench_catalog, equivalent_amplitude,
+                                         machines, record, side_evidence)
 
 #: The kinds drawn as hidden effects (the out-of-library ones only in their own cases).
 KINDS = ("coulomb", "viscous", "stribeck", "inertia", "payload", "static", "efficiency", "offset",
@@ -79,12 +82,45 @@ class Verdict:
 
 
 def verdict(result: Any) -> Verdict:
-    """The verdict of an `AxisResult` (sides only when the interface gives them)."""
+    """The verdict of an `AxisResult` (sides only when the interface gives them). The final
+    residual is that of everything the diagnosis kept (`final`, kept ambiguous effects too)
+    where the result has it, else the ladder's last step."""
     ladder = tuple(step.rms for step in result.ladder)
     final = ladder[-1] if ladder else result.figures.rms
+    if hasattr(result, "final"):
+        final = math.sqrt(result.final.mse_ratio) * result.noise
     return Verdict(frozenset(result.selected), tuple(frozenset(a.effects) for a in result.ambiguous),
                    bool(result.unexplained), dict(getattr(result, "sides", {}) or {}), final,
                    ladder)
+
+
+#: The parameter compared with the truth, per reported effect id.
+MAIN = {"coulomb": "F_c", "viscous": "b", "stribeck": "F_s", "inertia": "dJ", "payload": "dm",
+        "offset": "tau_0", "gravity": "tau_0", "static": "static_scale", "kt": "kt_error",
+        "delay": "d", "cogging": "amplitude", "efficiency": "eta_f"}
+
+
+def reported_parameter(result: Any, eid: str) -> tuple[float, str] | None:
+    """The main parameter the diagnosis gives for a selected effect, and the shaft it is given
+    at ("motor" where the result does not say)."""
+    for c in result.candidates:
+        if c.effect == eid and MAIN.get(eid) in c.params:
+            placement = getattr(c, "placement", None)
+            return float(c.params[MAIN[eid]].value), getattr(placement, "fitted", "motor")
+    return None
+
+
+def true_parameter(machine: Machine, axis: str, s: np.ndarray, h: Hidden, at: str, mode: str
+                   ) -> float:
+    """The truth in the reported parameter's terms: a two-sided effect's amplitude at the shaft
+    it is reported at (the best equivalent when that is the other one), a scale, a mass."""
+    if len(SIDES[h.kind]) > 1:
+        return h.amplitude if at == h.side else equivalent_amplitude(machine, axis, s, h, mode)
+    if h.kind == "efficiency":
+        return machine.transmission.efficiency * (1.0 - h.amplitude)
+    if h.kind == "cogging":
+        return abs(h.amplitude)
+    return h.amplitude
 
 
 # --- cases ----------------------------------------------------------------------------------
@@ -254,6 +290,12 @@ class AxisScore:
     residual_sigma: float
     sides: list[str] = field(default_factory=list)
     seconds: float = 0.0
+    #: On a control, the error no effect explains, over σ (`model_floors`): with the engine's
+    #: τ_m interpolated, and with E2 applied at the samples
+    floor_sigma: float = 0.0
+    floor_e2_sigma: float = 0.0
+    #: (truth kind, true value, reported value) of the effects found, on right answers
+    parameters: list[tuple[str, float, float]] = field(default_factory=list)
 
 
 def categorise(truth: Sequence[tuple[str | None, str]], v: Verdict) -> str:
@@ -313,14 +355,42 @@ def run_case(case: Case, machines_: Mapping[str, Machine], catalog: Catalog
         want = [expected(h.kind, h.side, ids) for h in truth.hidden]
         tells = [side_evidence(m, name, made.s, h, made.sigma, case.mode) >= SIDE_TELLS
                  for h in truth.hidden]
-        v = verdict(d.axis(name).result)
+        result = d.axis(name).result
+        v = verdict(result)
+        category = categorise(want, v)
+        parameters = []
+        for h, (eid, _) in zip(truth.hidden, want):
+            got = reported_parameter(result, eid) if eid in v.selected else None
+            if got is not None and category in ("exact", "ambiguous-ok"):
+                parameters.append((h.kind, true_parameter(m, name, made.s, h, got[1], case.mode),
+                                   got[0]))
+        floors = model_floors(m, cycle, name, made.s, truth.clean, truth.hidden, case.mode)
         scores.append(AxisScore(case.index, case.family, case.machine, name,
                                 [f"{h.kind}@{h.side}" for h in truth.hidden],
                                 [round(g, 3) for g in truth.sizes], sorted(v.selected),
-                                [sorted(a) for a in v.ambiguous], v.unexplained,
-                                categorise(want, v), v.residual / made.sigma,
-                                side_scores(want, tells, v), seconds))
+                                [sorted(a) for a in v.ambiguous], v.unexplained, category,
+                                v.residual / made.sigma, side_scores(want, tells, v), seconds,
+                                floors[0] / made.sigma, floors[1] / made.sigma, parameters))
     return scores, d
+
+
+def model_floors(machine: Machine, cycle: Any, axis: str, s: np.ndarray, clean: np.ndarray,
+                 hidden: Sequence[Hidden], mode: str) -> tuple[float, float]:
+    """What a diagnosis still misses on a control (no hidden effect; 0, 0 otherwise): the RMS of
+    the true torque less the engine's model read at the true cycle times, (1) with the engine's
+    τ_m interpolated linearly between the cycle's rows, (2) with the cycle's ω, α, τ
+    interpolated and the engine's E2 applied at each sample (the power-flow switch placed where
+    the speed crosses zero rather than spread over a row interval)."""
+    if hidden:
+        return 0.0, 0.0
+    a = cycle.axis(axis)
+    grid = PeriodicGrid.of(cycle.t, cycle.period)
+    engine = pair_trace(a, machine.pds, machine.transmission, mode=mode).tau_m
+    interpolated = grid.interp(engine, s)
+    read = AxisCycle(axis, grid.interp(a.omega, s), grid.interp(a.alpha, s), grid.interp(a.tau, s))
+    at_samples = pair_trace(read, machine.pds, machine.transmission, mode=mode).tau_m
+    return (float(np.sqrt(np.mean((clean - interpolated) ** 2))),
+            float(np.sqrt(np.mean((clean - at_samples) ** 2))))
 
 
 def smoke(seed: int = 7) -> list[tuple[Case, list[AxisScore], Any]]:
@@ -376,6 +446,10 @@ def summary(scores: Sequence[AxisScore]) -> dict[str, Any]:
     for s in scores:
         for x in s.sides:
             sides[x] = sides.get(x, 0) + 1
+    errors: dict[str, list[float]] = {}
+    for s in scores:
+        for kind, true, got in s.parameters:
+            errors.setdefault(kind, []).append(abs(got - true) / max(abs(true), 1e-300))
     exact_share = (sum(s.category in ("exact", "ambiguous-ok") for s in strong) / len(strong)
                    if strong else math.nan)
     residuals = [s.residual_sigma for s in right]
@@ -385,8 +459,16 @@ def summary(scores: Sequence[AxisScore]) -> dict[str, Any]:
     case_times = sorted({s.case: s.seconds for s in scores}.values())
     return {
         "groups": groups, "sides": sides,
+        "parameter_errors": {k: {"n": len(v), "median": float(np.median(v)),
+                                 "p90": float(np.percentile(v, 90))} for k, v in errors.items()},
         "exact_share_strong": exact_share, "strong_axes": len(strong),
         "false_alarm_share": alarm_share, "control_axes": len(controls),
+        "control_floor_median": float(np.median([c.floor_sigma for c in controls]))
+        if controls else math.nan,
+        "control_floor_max": max((c.floor_sigma for c in controls), default=math.nan),
+        "control_floor_e2_median": float(np.median([c.floor_e2_sigma for c in controls]))
+        if controls else math.nan,
+        "control_floor_e2_max": max((c.floor_e2_sigma for c in controls), default=math.nan),
         "false_alarms": [(s.case, s.machine, s.axis, s.reported, s.ambiguous, s.unexplained)
                          for s in alarms],
         "residual_right_max": worst,
@@ -412,6 +494,10 @@ def print_report(scores: Sequence[AxisScore], result: Mapping[str, Any], cases: 
     g = result["groups"].get("controls", {})
     print(f"{'controls':<22}{sum(g.values()):>5}{g.get('clean', 0):>14} clean"
           f"{g.get('false-alarm', 0):>9} false alarms")
+    print("on controls, what no effect explains (model_floors), median / max in sigma: engine "
+          f"tau_m interpolated {result['control_floor_median']:.2f} / "
+          f"{result['control_floor_max']:.2f}, E2 at the samples "
+          f"{result['control_floor_e2_median']:.2f} / {result['control_floor_e2_max']:.2f}")
     wrong = {}
     for s in scores:
         if s.truth and s.category not in ("exact", "ambiguous-ok"):
@@ -424,6 +510,10 @@ def print_report(scores: Sequence[AxisScore], result: Mapping[str, Any], cases: 
     if sides:
         print("side of two-sided effects found: " + ", ".join(f"{k} {v}" for k, v in
                                                             sorted(sides.items())))
+    if result["parameter_errors"]:
+        print("relative parameter error on right answers (median / 90th percentile): " + ", ".join(
+            f"{k} {100 * e['median']:.1f} / {100 * e['p90']:.1f} % (n={e['n']})"
+            for k, e in sorted(result["parameter_errors"].items())))
     r = result
     t = r["targets"]
     yes = {True: "met", False: "NOT met"}

@@ -37,7 +37,7 @@ from app.model.measurement import MeasuredAxis, MeasuredTrace
 SIDES: dict[str, tuple[str, ...]] = {
     "coulomb": ("load", "motor"), "viscous": ("load", "motor"), "stribeck": ("load", "motor"),
     "inertia": ("load", "motor"), "payload": ("load",), "static": ("load",),
-    "efficiency": ("load",), "offset": ("motor",), "kt": ("motor",), "delay": ("motor",),
+    "efficiency": ("load",), "offset": ("motor", "load"), "kt": ("motor",), "delay": ("motor",),
     "cogging": ("motor",), "bump": ("load",), "backlash": ("motor",),
 }
 #: The kinds no effect library is expected to hold: the diagnosis should call them unexplained.
@@ -234,6 +234,8 @@ def load_torque(load: LoadState, hidden: Sequence[Hidden]) -> np.ndarray:
             tau += p["dm"] * load.dtau_dpayload
         elif h.kind == "static":
             tau += p["scale"] * load.tau_static
+        elif h.kind == "offset":  # an unbalanced weight, a spring, a compensation error
+            tau += p["tau_0"]
         elif h.kind == "bump":
             where = np.exp(-((load.theta - p["theta_0"]) / p["width"]) ** 2)
             tau += p["F_b"] * where * smooth_sign(load.omega, p["eps"], "tanh")
@@ -271,7 +273,7 @@ def motor_torque(machine: Machine, axis: str, s: np.ndarray, hidden: Sequence[Hi
             tau = tau + friction(h.kind, p, omega_m)
         elif h.side == "motor" and h.kind == "inertia":
             tau = tau + p["dJ"] * alpha_m
-        elif h.kind == "offset":
+        elif h.side == "motor" and h.kind == "offset":  # a sensor or current offset
             tau = tau + p["tau_0"]
         elif h.kind == "cogging":
             tau = tau + p["A"] * np.sin(p["order"] * theta_m + p["phase"])
@@ -439,6 +441,18 @@ def other_side(h: Hidden, ratio: float) -> Hidden:
         if key in p:
             p[key] *= speed
     return Hidden(h.kind, "motor" if load_to_motor else "load", p)
+
+
+def equivalent_amplitude(machine: Machine, axis: str, s: np.ndarray, h: Hidden,
+                         mode: str = "power-flow") -> float:
+    """The amplitude of the same effect on the other side of the transmission that reproduces
+    this one best (least squares over the samples): what a fit placed there should find."""
+    nominal = motor_torque(machine, axis, s, (), mode)
+    here = contribution(machine, axis, s, h, mode, nominal)
+    unit = other_side(h, machine.transmission.ratio)
+    unit = unit.scaled(1.0 / unit.amplitude)
+    there = contribution(machine, axis, s, unit, mode, nominal)
+    return float(here @ there) / max(float(there @ there), 1e-300)
 
 
 def side_evidence(machine: Machine, axis: str, s: np.ndarray, h: Hidden, sigma: float,

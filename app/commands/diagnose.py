@@ -160,9 +160,9 @@ def diagnosis_document(d, measured: str, margins=None) -> dict:
 
 def print_diagnosis(d, margins=None) -> None:
     """The diagnosis as plain text, one block per axis."""
-    from app.plots.diagnosis import (PHASE_HEADER, candidate_mark, figures_text, heading,
-                                     ladder_text, margin_lines, param_text, phase_lines,
-                                     verdict_lines)
+    from app.plots.diagnosis import (PHASE_HEADER, candidate_mark, figures_text, gain_text,
+                                     heading, ladder_text, margin_lines, param_text, phase_lines,
+                                     side_text, verdict_lines)
 
     print(heading(d))
     for a in d.axes:
@@ -180,8 +180,8 @@ def print_diagnosis(d, margins=None) -> None:
             print("  " + line)
         print("  candidates (held-out gain in units of the noise variance):")
         for c in r.candidates[:6]:
-            print(f"   {candidate_mark(c, r):>2} {c.effect:<11} gain "
-                  f"{c.evidence['heldout_gain']:8.3g}  RMS after {c.error_after:.4g}  "
+            print(f"   {candidate_mark(c, r):>2} {c.effect:<11}{side_text(c):<12} gain "
+                  f"{gain_text(c.evidence['heldout_gain']):>8}  RMS after {c.error_after:.4g}  "
                   f"{param_text(c.params)}" + ("" if c.accepted else f"  ({c.reason})"))
         for line in verdict_lines(r):
             print("  " + line)

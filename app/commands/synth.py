@@ -13,6 +13,8 @@ from app.model.errors import KaplaneError
 MAX_SAMPLES = 5_000_000
 #: Parameters without a neutral default, beyond each effect's nonlinear ones.
 REQUIRED = {"cogging": ("amplitude",), "delay": ("d",)}
+#: Nonlinear parameters with a default (Coulomb's smoothing speed: 1 % of the peak speed).
+DEFAULTED = ("omega_e",)
 
 
 def add_parser(sub) -> None:
@@ -22,10 +24,12 @@ def add_parser(sub) -> None:
                                    "a measured-trace CSV (for tests, tutorials, or to see what an "
                                    "effect looks like). See docs/cli.md.")
     add_pair_arguments(p)
-    p.add_argument("--effect", action="append", default=[], metavar="[AXIS:]ID[,NAME=VALUE...]",
-                   help="an effect to hide, e.g. coulomb,F_c=0.03 or axis1:cogging,amplitude=0.01,"
-                        "order=6 (SI values; repeatable; `backlash,gap=RAD` is outside the "
-                        "library)")
+    p.add_argument("--effect", action="append", default=[],
+                   metavar="[AXIS:]EFFECT[@SIDE][,NAME=VALUE...]",
+                   help="an effect to hide, e.g. coulomb,F_c=0.03 (at the motor shaft), "
+                        "coulomb@load,F_c=0.3,omega_e=0.05 (at the load shaft, through the "
+                        "gearbox) or axis1:cogging,amplitude=0.01,order=6 (SI values; "
+                        "repeatable; `backlash,gap=RAD` is outside the library)")
     p.add_argument("--periods", type=int, default=10, help="periods recorded (default 10)")
     p.add_argument("--rate", type=float, default=4000.0, help="sample rate in Hz (default 4000)")
     p.add_argument("--noise", type=float, default=0.005,
@@ -42,31 +46,33 @@ def add_parser(sub) -> None:
 
 
 def parse_effect(spec: str):
-    """`[AXIS:]ID[,NAME=VALUE...]` as a `Hidden` effect."""
-    from app.diagnose.effects import EFFECTS
+    """`[AXIS:]NAME[,PARAM=VALUE...]` as a `Hidden` effect; NAME is `kind` or `kind@side`."""
+    from app.diagnose.effects import EFFECT_NAMES, effect
     from app.diagnose.synth import OUTSIDE_LIBRARY, Hidden
 
     axis, _, rest = spec.rpartition(":")
-    eid, *pairs = rest.split(",")
-    if eid not in EFFECTS and eid not in OUTSIDE_LIBRARY:
-        raise KaplaneError("--effect", spec, "an effect id: " + ", ".join((*EFFECTS,
-                                                                          *OUTSIDE_LIBRARY)),
-                           f'"{eid}"')
+    name, *pairs = rest.split(",")
+    try:
+        e = effect(name) if name not in OUTSIDE_LIBRARY else None
+    except KeyError:
+        raise KaplaneError("--effect", spec, "an effect: " + ", ".join((*EFFECT_NAMES,
+                                                                       *OUTSIDE_LIBRARY)),
+                           f'"{name}"') from None
     params = {}
-    names = ({q.name for q in EFFECTS[eid].params if not q.derived}
-             | ({"eta"} if eid == "efficiency" else set()) if eid in EFFECTS else {"gap"})
+    names = ({q.name for q in e.params if not q.derived}
+             | ({"eta"} if e.id == "efficiency" else set()) if e else {"gap"})
     for pair in pairs:
-        name, eq, value = pair.partition("=")
-        if not eq or name not in names:
+        param, eq, value = pair.partition("=")
+        if not eq or param not in names:
             raise KaplaneError("--effect", spec,
                                f"NAME=VALUE with NAME one of {', '.join(sorted(names))}",
                                f'"{pair}"')
         try:
-            params[name] = float(value)
+            params[param] = float(value)
         except ValueError:
-            raise KaplaneError("--effect", spec, "a number (SI) after " + name + "=",
+            raise KaplaneError("--effect", spec, "a number (SI) after " + param + "=",
                                f'"{value}"') from None
-    return Hidden(eid, params, (axis,) if axis else None)
+    return Hidden(name, params, (axis,) if axis else None)
 
 
 def check_options(args: argparse.Namespace, period: float) -> None:
@@ -85,17 +91,18 @@ def check_options(args: argparse.Namespace, period: float) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from app.diagnose.effects import EFFECTS
+    from app.diagnose.effects import effect
     from app.diagnose.study import pair_of
-    from app.diagnose.synth import SynthSettings, synthesize
+    from app.diagnose.synth import OUTSIDE_LIBRARY, SynthSettings, synthesize
     from app.model.measurement import write_trace
 
     cycle, catalog = load_inputs(args)
     pds, tr = pair_of(catalog, args.pds, args.transmission)
     hidden = [parse_effect(s) for s in args.effect]
     for h in hidden:
-        e = EFFECTS.get(h.effect)
-        needed = (*e.nonlinear, *REQUIRED.get(h.effect, ())) if e else ("gap",)
+        e = None if h.effect in OUTSIDE_LIBRARY else effect(h.effect)
+        needed = ((*(n for n in e.nonlinear if n not in DEFAULTED), *REQUIRED.get(e.id, ()))
+                  if e else ("gap",))
         required = [n for n in needed if n not in h.params]
         if required:
             raise KaplaneError("--effect", h.effect, "values for " + ", ".join(required), "none")

@@ -1,30 +1,41 @@
-"""The library of named physical effects a load model may miss, and their regressors (E7).
+"""The library of named physical effects a load model may miss, where they act, and their
+regressors (E7).
 
-Every effect adds a torque Δτ_m(t) at the motor shaft. Most are linear in their parameters,
-Δτ_m = Φ(θ) q, with a few nonlinear ones θ (a speed, an order, a frequency) found by 1-D scans;
-`delay` instead shifts every signal in time, and `kt` scales the whole measured torque. Regressors
-are built from the model's own signals (the cycle through the engine), never from the noisy
-measurement. To add an effect: subclass `Effect`, fill its texts and parameters, register it.
+Every effect adds a torque Δτ_m(t) at the motor shaft. An effect acting on the load side (a guide's
+friction, the load's inertia, the payload) is a load torque: it passes through the ratio and the
+pair's efficiency, forward or reverse by the power flow (Δτ_m = c(t) Δτ_l / i, E2); one on the
+motor side (rotor bearings, seals, rotor inertia) adds to τ_m as it is. Friction and inertia can
+act on either side and are fitted on both: the asymmetry η·η_r between motoring and braking is
+what tells them apart. Most effects are linear in their parameters, Δτ_m = Φ(θ) q, with a few
+nonlinear ones θ (a smoothing speed, an order, a frequency) found by 1-D scans; `delay` shifts
+every signal in time instead, and `kt` scales the whole measured torque.
+
+An effect is named `kind` or `kind@side` (`coulomb@load`). To add one: subclass `Effect`, fill its
+texts, sides and parameters, register it.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import ClassVar, Mapping
 
 import numpy as np
 
-from app.engine.timedomain import Coupling, EfficiencyMode, efficiency_factor, pair_trace
-from app.model.catalog import Pds, Transmission
-from app.model.cycle import AxisCycle
-from app.model.measurement import PeriodicGrid
+from app.diagnose.signals import CycleSignals, Signals, read_uniform
 
-#: Coulomb friction is sign(ω) smoothed over this share of the peak motor speed.
+#: The sign of the speed is smoothed over this share of the peak speed where the effect itself
+#: has no smoothing speed (Stribeck friction), and by default in the synthesiser.
 SIGN_SMOOTHING = 0.01
+#: Coulomb friction's smoothing speed ω_ε is fitted within these shares of the peak speed.
+SMOOTHING_SPAN = (0.002, 0.2)
 #: The highest cogging order searched.
 ORDER_MAX = 120
+#: Cogging is searched only at orders whose period the motor angle crosses this many times.
+MIN_COGGING_PERIODS = 3.0
 #: A resonance is searched only at spectral lines this many times the median residual spectrum.
 LINE_RATIO = 8.0
+
+SIDES = ("motor", "load")
 
 
 @dataclass(frozen=True)
@@ -39,120 +50,8 @@ class ParamSpec:
     derived: bool = False
 
 
-@dataclass(frozen=True)
-class Signals:
-    """The model's signals at the samples of a trace (unwrapped cycle times `u`), motor side."""
-
-    u: np.ndarray
-    t: np.ndarray
-    omega_m: np.ndarray
-    alpha_m: np.ndarray
-    theta_m: np.ndarray
-    tau_model: np.ndarray
-    load_motoring: np.ndarray
-    load_braking: np.ndarray
-    payload: np.ndarray | None
-    static: np.ndarray | None
-    source: "CycleSignals"
-    #: Regressors already built on these signals, by (effect id, nonlinear values).
-    cache: dict = field(default_factory=dict, compare=False, repr=False)
-
-    @property
-    def sample_rate(self) -> float:
-        return float(1.0 / np.median(np.diff(self.t))) if self.t.size > 1 else 1.0
-
-
-class CycleSignals:
-    """The engine's τ_m(t) of one axis and pair, with the load-side shares the effects need,
-    kept on the cycle's grid and read at any cycle times (one period repeats)."""
-
-    def __init__(self, axis: AxisCycle, grid: PeriodicGrid, pds: Pds, transmission: Transmission,
-                 mode: EfficiencyMode = "power-flow"):
-        trace = pair_trace(axis, pds, transmission, mode=mode)
-        i = transmission.ratio
-        # The engine's rule for motoring vs braking samples: a probe coupling whose factor is 2
-        # while the motor drives the load and 1 while the load drives the motor.
-        motoring = efficiency_factor(axis, Coupling(i, 0.0, 0.5, 1.0), mode) > 1.5
-        self.grid = grid
-        self.eta = transmission.efficiency
-        self.eta_r = transmission.eta_r  # (in the paper mode nothing brakes: its column is 0)
-        o = grid.open
-        self.omega_m, self.alpha_m, self.tau_m = o(trace.omega_m), o(trace.alpha_m), o(trace.tau_m)
-        self.load_motoring = o(np.where(motoring, axis.tau, 0.0) / i)
-        self.load_braking = o(np.where(motoring, 0.0, axis.tau) / i)
-        factor = o(efficiency_factor(axis, Coupling.of(transmission), mode))
-        payload = axis.extras.get("dtau_dpayload")
-        self.payload = None if payload is None else factor * o(payload) / i
-        static = axis.tau_static
-        self.static = None if static is None or np.ptp(static) == 0 else factor * o(static) / i
-        x = grid.x
-        steps = 0.5 * (self.omega_m[1:] + self.omega_m[:-1]) * np.diff(x)
-        self.theta = np.concatenate(([0.0], np.cumsum(steps)))
-        self.theta_period = float(self.theta[-1] + 0.5 * (self.omega_m[-1] + self.omega_m[0])
-                                  * (grid.period - x[-1]))
-        self.omega_ref = max(float(np.max(np.abs(self.omega_m))), 1e-12)
-        self.alpha_ref = max(float(np.max(np.abs(self.alpha_m))), 1e-12)
-        self.tau_ref = pds.tau_max
-        a_l, tau_l = o(axis.alpha), o(axis.tau)
-        j_load = max(float(np.einsum("i,i->", tau_l, a_l))
-                     / max(float(np.einsum("i,i->", a_l, a_l)), 1e-30), 0.0) / i ** 2
-        self.j_ref = pds.j_m + transmission.j_t + j_load
-        self._filtered: dict[tuple[float, float], np.ndarray] = {}
-        self._spectra: dict[int, np.ndarray] = {}
-
-    def at(self, u: np.ndarray, t: np.ndarray | None = None,
-           theta_measured: np.ndarray | None = None) -> Signals:
-        """The signals at cycle times `u`; the motor angle is the measured one when given."""
-        u = np.asarray(u, dtype=float)
-        j, j1, w = self.grid.weights(u)
-
-        def read(v: np.ndarray | None) -> np.ndarray | None:
-            return None if v is None else v[j] * (1.0 - w) + v[j1] * w
-
-        if theta_measured is None:
-            period = self.grid.period
-            k = np.floor(u / period)
-            xe = np.append(self.grid.x, period)
-            theta = np.interp(u - k * period, xe, np.append(self.theta, self.theta_period))
-            theta = theta + k * self.theta_period
-        else:
-            theta = theta_measured
-        return Signals(u, u if t is None else t, read(self.omega_m), read(self.alpha_m), theta,
-                       read(self.tau_m), read(self.load_motoring), read(self.load_braking),
-                       read(self.payload), read(self.static), self)
-
-    def resonance(self, f: float, zeta: float) -> np.ndarray:
-        """(G − 1) α_m on a uniform grid of one period, G(s) = ω_r²/(s² + 2ζω_r s + ω_r²): the
-        periodic steady state of a load on a spring driven by the motor's acceleration."""
-        key = (round(f, 9), round(zeta, 9))
-        if key not in self._filtered:
-            period = self.grid.period
-            m = int(2 ** np.ceil(np.log2(max(4096, 20 * f * period))))
-            if m not in self._spectra:
-                uniform = np.arange(m) * period / m
-                self._spectra[m] = np.fft.rfft(self.grid.interp(self.alpha_m, uniform))
-            spectrum = self._spectra[m]
-            w = 2 * np.pi * np.arange(spectrum.size) / period
-            wr = 2 * np.pi * f
-            g = wr ** 2 / (wr ** 2 - w ** 2 + 2j * zeta * wr * w)
-            self._filtered[key] = np.fft.irfft(spectrum * (g - 1.0), n=m)
-        return self._filtered[key]
-
-
-def read_uniform(values: np.ndarray, sig: Signals) -> np.ndarray:
-    """Values on a uniform grid of one period, linearly interpolated at the signals' times."""
-    m = values.size
-    key = ("uniform", m)
-    if key not in sig.cache:
-        x = np.mod(sig.u, sig.source.grid.period) * (m / sig.source.grid.period)
-        j = np.minimum(x.astype(int), m - 1)
-        sig.cache[key] = (j, (j + 1) % m, x - j)
-    j, j1, w = sig.cache[key]
-    return values[j] * (1.0 - w) + values[j1] * w
-
-
 class Effect:
-    """A named effect: texts for the user, parameters, and its regressor columns."""
+    """A named effect: texts for the user, where it acts, parameters, and its regressor columns."""
 
     id: ClassVar[str]
     title: ClassVar[str]
@@ -160,13 +59,43 @@ class Effect:
     signature: ClassVar[str]
     #: What its regressor follows, used to name the motion that separates two effects.
     follows: ClassVar[str]
-    params: ClassVar[tuple[ParamSpec, ...]]
-    #: False for effects of the measurement (kt, delay), which do not change the load.
-    load_side: ClassVar[bool] = True
+    #: Where it can act, the first being its default: "load" (through the ratio and efficiency)
+    #: and/or "motor" (at the motor shaft, or in the measurement itself).
+    sides: ClassVar[tuple[str, ...]] = ("motor",)
+    #: True for effects of the measurement (kt, delay, a sensor offset): they do not change the
+    #: torque the motor must give, so the corrected cycle leaves them out.
+    measurement: ClassVar[bool] = False
     #: True for `delay`, which shifts all signals instead of adding columns.
     shift: ClassVar[bool] = False
+    #: False for an effect of the transmission itself (efficiency), which is no load torque.
+    torque: ClassVar[bool] = True
     #: Names of the nonlinear parameters, found by scans.
     nonlinear: ClassVar[tuple[str, ...]] = ()
+    #: Effects it is a refinement of, which must be in the model first (Stribeck friction is
+    #: extra friction at low speed on top of Coulomb's).
+    requires: ClassVar[tuple[str, ...]] = ()
+
+    def __init__(self, side: str | None = None):
+        self.side = side or self.sides[0]
+        if self.side not in self.sides:
+            raise KeyError(f"{self.id} acts on the {' or '.join(self.sides)} side, not {side!r}")
+
+    @property
+    def key(self) -> str:
+        """`kind@side` for effects that may act on either side, else the kind's id."""
+        return f"{self.id}@{self.side}" if len(self.sides) > 1 else self.id
+
+    @property
+    def params(self) -> tuple[ParamSpec, ...]:
+        raise NotImplementedError
+
+    def defaults(self, source: CycleSignals) -> dict[str, float]:
+        """Values of nonlinear parameters a user may leave out (the synthesiser's)."""
+        return {}
+
+    def placed(self, side: str) -> "Effect":
+        """The same effect acting on `side`."""
+        return self if side == self.side else type(self)(side)
 
     def available(self, sig: Signals) -> bool:
         return True
@@ -190,7 +119,7 @@ class Effect:
     def report(self, sig: Signals, q: np.ndarray, cov: np.ndarray, nl: Mapping[str, float],
                nl_sd: Mapping[str, float]) -> dict[str, tuple[float, float]]:
         """The user's parameters (value, standard uncertainty) from the coefficients q."""
-        names = [p.name for p in self.params]
+        names = [p.name for p in self.params if p.name not in self.nonlinear and not p.derived]
         out = {n: (float(v), float(np.sqrt(max(cov[i, i], 0.0))))
                for i, (n, v) in enumerate(zip(names, q))}
         out.update({n: (float(v), float(nl_sd.get(n, 0.0))) for n, v in nl.items()})
@@ -209,85 +138,213 @@ class Effect:
         return np.einsum("ij,j->i", self.columns(sig, nl), q)
 
 
-def _smooth_sign(sig: Signals) -> np.ndarray:
-    return np.tanh(sig.omega_m / (SIGN_SMOOTHING * sig.source.omega_ref))
+class Sided(Effect):
+    """An effect that acts on the load side or the motor side: its shape is written at the shaft
+    where it acts (speed ω, acceleration α of that shaft) and referred to the motor from there."""
 
+    sides = SIDES
+    #: The power of the ratio that refers its coefficient from the load shaft to the motor's
+    #: (a torque 1, a viscous coefficient 2, an inertia 2), for the both-sides report.
+    ratio_power: ClassVar[int] = 1
+    #: The primary linear parameter (reported at the motor shaft too).
+    main: ClassVar[str]
 
-class Coulomb(Effect):
-    id = "coulomb"
-    title = "Coulomb friction"
-    meaning = "Dry friction: a torque of constant magnitude opposing the motion."
-    signature = "A step of ±F_c that flips with the sign of the speed, largest at constant speed."
-    follows = "the sign of the speed"
-    params = (ParamSpec("F_c", "N*m", "friction torque at the motor shaft",
-                        "0 … τ_max of the PDS"),)
+    def shaft(self) -> str:
+        return "load shaft" if self.side == "load" else "motor shaft"
+
+    def speed(self, sig: Signals) -> np.ndarray:
+        return sig.omega_m / sig.source.ratio if self.side == "load" else sig.omega_m
+
+    def acceleration(self, sig: Signals) -> np.ndarray:
+        return sig.alpha_m / sig.source.ratio if self.side == "load" else sig.alpha_m
+
+    def speed_ref(self, source: CycleSignals) -> float:
+        return source.omega_ref / source.ratio if self.side == "load" else source.omega_ref
+
+    def refer(self, sig: Signals, x: np.ndarray) -> np.ndarray:
+        """Columns written at the acting shaft, as torque at the motor."""
+        return sig.at_load(x) if self.side == "load" else x
+
+    def shape(self, sig: Signals, nl: Mapping[str, float]) -> np.ndarray:
+        """The regressor at the acting shaft (n × k)."""
+        raise NotImplementedError
 
     def columns(self, sig, nl):
-        return _smooth_sign(sig)[:, None]
+        return self.refer(sig, self.shape(sig, nl))
+
+    def scale(self, source: CycleSignals) -> float:
+        """How a coefficient at the motor maps to the acting shaft: i^p / c_min on the load side."""
+        if self.side == "motor":
+            return 1.0
+        return source.ratio ** self.ratio_power / max(float(np.min(source.factor)), 1e-12)
+
+    def other_shaft(self, source: CycleSignals) -> tuple[str, float]:
+        """The parameter's name and factor at the other shaft, as the motor sees it while it
+        drives the load: x / (i^p η) from the load side, x i^p η from the motor side."""
+        k = source.ratio ** self.ratio_power * source.eta
+        if self.side == "load":
+            return f"{self.main}_at_motor", 1.0 / k
+        return f"{self.main}_at_load", k
+
+    def derived_spec(self, unit: str) -> ParamSpec:
+        """The main parameter at the other shaft (reported, never given)."""
+        where = "motor" if self.side == "load" else "load"
+        return ParamSpec(f"{self.main}_at_{where}", unit,
+                         f"the same at the {where} shaft, as the motor sees it while driving",
+                         "derived", derived=True)
+
+    def report(self, sig, q, cov, nl, nl_sd):
+        out = super().report(sig, q, cov, nl, nl_sd)
+        name, k = self.other_shaft(sig.source)
+        value, sd = out[self.main]
+        out[name] = (value * k, sd * abs(k))
+        return out
+
+
+class Coulomb(Sided):
+    id = "coulomb"
+    title = "Coulomb friction"
+    meaning = "Dry friction: a torque of constant magnitude opposing the motion, smooth through a " \
+              "reversal (pre-sliding)."
+    signature = "A step of ±F_c that flips with the sign of the speed, largest at constant speed."
+    follows = "the sign of the speed"
+    nonlinear = ("omega_e",)
+    main = "F_c"
+
+    @property
+    def params(self):
+        return (ParamSpec("F_c", "N*m", f"friction torque at the {self.shaft()}",
+                          "0 … τ_max of the PDS (referred to that shaft)"),
+                ParamSpec("omega_e", "rad/s", "smoothing speed of the reversal, "
+                          "F_c tanh(ω/ω_ε)", "0.2 … 20 % of the peak speed"),
+                self.derived_spec("N*m"))
+
+    def nl_bounds(self, sig):
+        ref = self.speed_ref(sig.source)
+        return {"omega_e": (SMOOTHING_SPAN[0] * ref, SMOOTHING_SPAN[1] * ref)}
+
+    def defaults(self, source):
+        return {"omega_e": SIGN_SMOOTHING * self.speed_ref(source)}
+
+    def nl_grid(self, sig, residual):
+        lo, hi = self.nl_bounds(sig)["omega_e"]
+        return [{"omega_e": float(w)} for w in np.geomspace(lo, hi, 7)]
+
+    def shape(self, sig, nl):
+        return np.tanh(self.speed(sig) / nl["omega_e"])[:, None]
 
     def bounds(self, sig):
-        return np.array([0.0]), np.array([sig.source.tau_ref])
+        return np.array([0.0]), np.array([sig.source.tau_ref * self.scale(sig.source)])
 
 
-class Viscous(Effect):
+class Viscous(Sided):
     id = "viscous"
     title = "viscous friction"
     meaning = "Friction proportional to speed (lubricant shear, seals, eddy currents)."
-    signature = "A residual proportional to ω_m, growing with speed, zero at rest."
+    signature = "A residual proportional to the speed, growing with speed, zero at rest."
     follows = "the speed"
-    params = (ParamSpec("b", "N*m*s/rad", "viscous coefficient at the motor shaft",
-                        "0 … τ_max / ω_m,peak"),)
+    ratio_power = 2
+    main = "b"
 
-    def columns(self, sig, nl):
-        return sig.omega_m[:, None]
+    @property
+    def params(self):
+        return (ParamSpec("b", "N*m*s/rad", f"viscous coefficient at the {self.shaft()}",
+                          "0 … τ_max / ω_peak"), self.derived_spec("N*m*s/rad"))
+
+    def shape(self, sig, nl):
+        return self.speed(sig)[:, None]
 
     def bounds(self, sig):
-        return np.array([0.0]), np.array([sig.source.tau_ref / sig.source.omega_ref])
+        s = sig.source
+        return np.array([0.0]), np.array([s.tau_ref / s.omega_ref * self.scale(s)])
 
 
-class Stribeck(Effect):
+class Stribeck(Sided):
     id = "stribeck"
     title = "Stribeck friction"
     meaning = "Extra breakaway friction at low speed that fades as a lubricant film builds up."
     signature = "A bump opposing motion just after starts and before stops, gone above ω_s."
     follows = "the sign of the speed at low speed only"
-    params = (ParamSpec("F_s", "N*m", "extra friction at zero speed", "0 … τ_max of the PDS"),
-              ParamSpec("omega_s", "rad/s", "Stribeck speed at the motor", "0 … ω_m,peak"))
     nonlinear = ("omega_s",)
+    requires = ("coulomb",)
+    main = "F_s"
 
-    #: Stribeck speeds searched, as fractions of the peak motor speed.
+    #: Stribeck speeds searched, as fractions of the peak speed: strictly inside the speeds the
+    #: trace visits, so that it cannot stand in for Coulomb friction.
     span = (0.02, 0.6)
 
+    @property
+    def params(self):
+        return (ParamSpec("F_s", "N*m", f"extra friction at zero speed, at the {self.shaft()}",
+                          "0 … τ_max of the PDS"),
+                ParamSpec("omega_s", "rad/s", f"Stribeck speed at the {self.shaft()}",
+                          "2 … 60 % of the peak speed"), self.derived_spec("N*m"))
+
     def nl_grid(self, sig, residual):
-        return [{"omega_s": float(w)}
-                for w in np.geomspace(*self.span, 12) * sig.source.omega_ref]
+        lo, hi = self.nl_bounds(sig)["omega_s"]
+        return [{"omega_s": float(w)} for w in np.geomspace(lo, hi, 12)]
 
     def nl_bounds(self, sig):
-        return {"omega_s": (self.span[0] * sig.source.omega_ref,
-                            self.span[1] * sig.source.omega_ref)}
+        ref = self.speed_ref(sig.source)
+        return {"omega_s": (self.span[0] * ref, self.span[1] * ref)}
 
-    def columns(self, sig, nl):
-        return (_smooth_sign(sig) * np.exp(-(sig.omega_m / nl["omega_s"]) ** 2))[:, None]
+    def shape(self, sig, nl):
+        w = self.speed(sig)
+        eps = SIGN_SMOOTHING * self.speed_ref(sig.source)
+        return (np.tanh(w / eps) * np.exp(-(w / nl["omega_s"]) ** 2))[:, None]
 
     def bounds(self, sig):
-        return np.array([0.0]), np.array([sig.source.tau_ref])
+        return np.array([0.0]), np.array([sig.source.tau_ref * self.scale(sig.source)])
 
 
-class Inertia(Effect):
+class Inertia(Sided):
     id = "inertia"
     title = "inertia error"
     meaning = "The load (or rotor, or gearbox) inertia differs from the model's."
     signature = "A residual proportional to the acceleration: spikes in the accelerating and " \
                 "decelerating phases, nothing at constant speed."
     follows = "the acceleration"
-    params = (ParamSpec("dJ", "kg*m**2", "inertia error referred to the motor shaft",
-                        "−J_model … 10 J_model (the total stays positive)"),)
+    ratio_power = 2
+    main = "dJ"
 
-    def columns(self, sig, nl):
-        return sig.alpha_m[:, None]
+    @property
+    def params(self):
+        return (ParamSpec("dJ", "kg*m**2", f"inertia error at the {self.shaft()}",
+                          "−J_model … 10 J_model (the total stays positive)"),
+                self.derived_spec("kg*m**2"))
+
+    def shape(self, sig, nl):
+        return self.acceleration(sig)[:, None]
 
     def bounds(self, sig):
-        return np.array([-sig.source.j_ref]), np.array([10 * sig.source.j_ref])
+        k = self.scale(sig.source)
+        return np.array([-sig.source.j_ref * k]), np.array([10 * sig.source.j_ref * k])
+
+
+class Offset(Sided):
+    id = "offset"
+    title = "torque offset"
+    meaning = "A constant torque: on the load side an unbalanced weight, a spring or a " \
+              "gravity-compensation error; on the motor side a sensor or current offset."
+    signature = "A residual that stays when the axis rests and does not change sign with the speed."
+    follows = "a constant"
+    main = "tau_0"
+
+    @property
+    def measurement(self):  # a constant in the measured torque is the sensor's, not the load's
+        return self.side == "motor"
+
+    @property
+    def params(self):
+        return (ParamSpec("tau_0", "N*m", f"constant torque at the {self.shaft()}",
+                          "±τ_max of the PDS"), self.derived_spec("N*m"))
+
+    def shape(self, sig, nl):
+        return np.ones_like(sig.u)[:, None]
+
+    def bounds(self, sig):
+        t = sig.source.tau_ref * self.scale(sig.source)
+        return np.array([-t]), np.array([t])
 
 
 class Payload(Effect):
@@ -297,6 +354,7 @@ class Payload(Effect):
     signature = ("A residual shaped like the axis' payload sensitivity: inertial and gravity "
                  "parts of the payload together.")
     follows = "the payload sensitivity d(tau)/d(payload)"
+    sides = ("load",)
     params = (ParamSpec("dm", "kg", "payload mass error", "−100 … 100 kg"),)
 
     def available(self, sig):
@@ -309,25 +367,23 @@ class Payload(Effect):
         return np.array([-100.0]), np.array([100.0])
 
 
-class Gravity(Effect):
-    id = "gravity"
-    title = "static offset"
-    meaning = "A constant offset (unbalanced weight, spring, process force), and where the cycle " \
-              "carries its static torque, an error in that static torque's size."
-    signature = "A residual that stays when the axis rests and does not change sign with the speed."
-    follows = "a constant (or the static torque)"
-    params = (ParamSpec("tau_0", "N*m", "constant offset at the motor shaft", "±τ_max of the PDS"),
-              ParamSpec("static_scale", "1", "relative error of the static torque", "−1 … 1"))
+class Static(Effect):
+    id = "static"
+    title = "static load error"
+    meaning = "The cycle's static load torque (weight, process force) is off by a share of itself."
+    signature = "A residual shaped like the cycle's static torque, at rest as in motion."
+    follows = "the static torque"
+    sides = ("load",)
+    params = (ParamSpec("static_scale", "1", "relative error of the static torque", "−1 … 1"),)
+
+    def available(self, sig):
+        return sig.static is not None
 
     def columns(self, sig, nl):
-        ones = np.ones_like(sig.u)
-        return np.column_stack((ones, sig.static)) if sig.static is not None else ones[:, None]
+        return sig.static[:, None]
 
     def bounds(self, sig):
-        t = sig.source.tau_ref
-        if sig.static is not None:
-            return np.array([-t, -1.0]), np.array([t, 1.0])
-        return np.array([-t]), np.array([t])
+        return np.array([-1.0]), np.array([1.0])
 
 
 class Efficiency(Effect):
@@ -338,10 +394,15 @@ class Efficiency(Effect):
     signature = "A residual proportional to the load torque, in motoring phases (η_f) and in " \
                 "braking phases (η_r) separately."
     follows = "the load torque"
+    sides = ("load",)
+    torque = False
     params = (ParamSpec("eta_f", "1", "forward efficiency (motor drives the load)", "0.3 … 1"),
               ParamSpec("eta_r", "1", "reverse efficiency (load drives the motor)", "0.3 … 1"),
               ParamSpec("asymmetry", "1", "η_f − η_r, zero within its uncertainty for a single η "
                         "error", "−0.7 … 0.7", derived=True))
+
+    def available(self, sig):
+        return bool(np.any(sig.load_motoring) or np.any(sig.load_braking))
 
     def columns(self, sig, nl):
         return np.column_stack((sig.load_motoring, sig.load_braking))
@@ -375,19 +436,27 @@ class Cogging(Effect):
     signature = "A sinusoid in the motor angle: its frequency is proportional to the speed."
     follows = "the motor angle"
     params = (ParamSpec("amplitude", "N*m", "ripple amplitude", "0 … τ_max of the PDS"),
-              ParamSpec("order", "1", "periods per motor revolution", "1 … 120, an integer"),
+              ParamSpec("order", "1", "periods per motor revolution", "1 … 120, an integer whose "
+                        "period the motor crosses at least 3 times"),
               ParamSpec("phase", "rad", "phase at angle 0", "−π … π"))
     nonlinear = ("order",)
 
     def nl_grid(self, sig, residual):
         """The three orders with most residual power: the residual binned by motor angle (mod
-        one revolution), Fourier-transformed in angle, up to the order the sampling resolves."""
+        one revolution), Fourier-transformed in angle, up to the order the sampling resolves and
+        from the order whose period the angle travelled crosses `MIN_COGGING_PERIODS` times (a
+        slow function of the angle, e.g. a gravity error, is not cogging)."""
         nyquist = int(0.8 * np.pi * sig.sample_rate / sig.source.omega_ref)
         n_max = max(1, min(ORDER_MAX, nyquist))
+        travel = float(np.max(sig.theta_m) - np.min(sig.theta_m))
+        n_min = int(np.ceil(2 * np.pi * MIN_COGGING_PERIODS / max(travel, 1e-300)))
+        if n_min > n_max:
+            return []
         bins = 8 * ORDER_MAX
         k = (np.mod(sig.theta_m, 2 * np.pi) * (bins / (2 * np.pi))).astype(np.int64) % bins
         power = np.abs(np.fft.rfft(np.bincount(k, weights=residual, minlength=bins)))[1:n_max + 1]
-        return [{"order": float(n + 1)} for n in np.argsort(power)[::-1][:3]]
+        power[: n_min - 1] = -1.0
+        return [{"order": float(n + 1)} for n in np.argsort(power)[::-1][:3] if power[n] >= 0]
 
     def columns(self, sig, nl):
         a = nl["order"] * sig.theta_m
@@ -419,7 +488,7 @@ class Delay(Effect):
                  "starts and ends of accelerations.")
     follows = "the rate of change of the torque"
     params = (ParamSpec("d", "s", "lag of the torque behind the motion", "−20 ms … 50 ms"),)
-    load_side = False
+    measurement = True
     shift = True
     limits = (-0.02, 0.05)
 
@@ -436,7 +505,10 @@ class Kt(Effect):
     follows = "the whole model torque"
     params = (ParamSpec("kt_error", "1", "relative scale error of the measured torque",
                         "−0.5 … 0.5"),)
-    load_side = False
+    measurement = True
+
+    def available(self, sig):
+        return bool(np.any(sig.tau_model))
 
     def columns(self, sig, nl):
         return sig.tau_model[:, None]
@@ -493,14 +565,25 @@ class Compliance(Effect):
         return np.array([0.0]), np.array([10 * sig.source.j_ref])
 
 
-EFFECTS: dict[str, Effect] = {e.id: e for e in (
-    Coulomb(), Viscous(), Stribeck(), Inertia(), Payload(), Gravity(), Efficiency(), Cogging(),
-    Delay(), Kt(), Compliance())}
+KINDS: dict[str, type[Effect]] = {e.id: e for e in (
+    Coulomb, Viscous, Stribeck, Inertia, Offset, Payload, Static, Efficiency, Cogging, Delay, Kt,
+    Compliance)}
+#: Every effect at its default side, by kind.
+EFFECTS: dict[str, Effect] = {k: cls() for k, cls in KINDS.items()}
+#: Every name an effect can be given: the kinds, and `kind@side` for those with two sides.
+EFFECT_NAMES: tuple[str, ...] = (*KINDS, *(f"{k}@{s}" for k, cls in KINDS.items()
+                                           if len(cls.sides) > 1 for s in cls.sides))
 
 
-def effect(effect_id: str) -> Effect:
-    """The registered effect of that id (KeyError lists the known ids)."""
-    try:
-        return EFFECTS[effect_id]
-    except KeyError:
-        raise KeyError(f"unknown effect {effect_id!r}; known: {', '.join(EFFECTS)}") from None
+def effect(name: str) -> Effect:
+    """The effect of that name, `kind` (at its default side) or `kind@side` (KeyError lists the
+    known names)."""
+    kind, _, side = name.partition("@")
+    if kind not in KINDS or (side and side not in KINDS[kind].sides):
+        raise KeyError(f"unknown effect {name!r}; known: {', '.join(EFFECT_NAMES)}")
+    return KINDS[kind](side or None)
+
+
+def side_of(name: str) -> str | None:
+    """The side a name fixes (`coulomb@load` → load), None when the data are to decide."""
+    return name.partition("@")[2] or None

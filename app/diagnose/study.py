@@ -12,9 +12,11 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import yaml
 
-from app.diagnose.effects import EFFECTS, CycleSignals
-from app.diagnose.identify import (AxisProblem, AxisResult, ErrorFigures, PhaseRow, figures,
-                                   identify_axis, phase_labels, phase_table)
+from app.diagnose.effects import EFFECT_NAMES, KINDS, Effect, effect
+from app.diagnose.fitting import AxisProblem
+from app.diagnose.identify import AxisResult, FittedEffect, identify_axis
+from app.diagnose.residuals import ErrorFigures, PhaseRow, figures, phase_labels, phase_table
+from app.diagnose.signals import CycleSignals
 from app.engine.timedomain import Coupling, EfficiencyMode, efficiency_factor
 from app.model.catalog import Catalog, Pds, Transmission
 from app.model.cycle import LoadCycle, with_axes
@@ -109,9 +111,11 @@ def diagnose(cycle: LoadCycle, catalog: Catalog, pds_id: str, tr_id: str, trace:
     per_axis = added if isinstance(added, Mapping) else {a: added for a in trace.axis_names}
     for ids in per_axis.values():
         for eid in ids:
-            if eid not in EFFECTS:
-                raise KaplaneError("--add", eid, "an effect id: " + ", ".join(EFFECTS),
-                                   shorten(eid))
+            try:
+                effect(eid)
+            except KeyError:
+                raise KaplaneError("--add", eid, "an effect: " + ", ".join(EFFECT_NAMES),
+                                   shorten(eid)) from None
     grid = PeriodicGrid.of(cycle.t, cycle.period)
     sources = {a: CycleSignals(cycle.axis(a), grid, pds, tr, mode) for a in trace.axis_names}
     alignment = align_trace(trace.t, {a: trace.axis(a).omega_m for a in sources}, grid,
@@ -161,10 +165,15 @@ def profile(u: np.ndarray, period: float, measured: np.ndarray, prediction: np.n
 
 def corrected_cycle(cycle: LoadCycle, transmission: Transmission, pds: Pds, diagnosis: Diagnosis,
                     mode: EfficiencyMode = "power-flow") -> LoadCycle:
-    """The cycle with the added load-side effects folded into τ_l, so that the engine's τ_m of the
-    corrected cycle equals the old one plus the effects' Δτ_m (eq. 20): c' τ_l' = c τ_l + i Δτ_m,
-    where c' follows the sign of the new power flow (E2), which is that of the right side."""
+    """The cycle with the added physical effects in τ_l, for a new sizing. A torque acting on the
+    load side is load torque: Δτ_l = i Δτ_m / c, added to τ_l as it is (the engine then refers it
+    by the new power flow, E2). The rest (motor-side friction and inertia, an efficiency error)
+    is folded in so that the engine's τ_m of the corrected cycle equals the old one plus their
+    Δτ_m (eq. 20): c' τ_l' = c τ_l + i Δτ_m, c' by the sign of the right side. Effects of the
+    measurement (kt, delay, a sensor offset) are left out."""
     grid = PeriodicGrid.of(cycle.t, cycle.period)
+    i = transmission.ratio
+    coupling = Coupling.of(transmission)
     axes = []
     for axis in cycle.axes:
         try:
@@ -172,19 +181,31 @@ def corrected_cycle(cycle: LoadCycle, transmission: Transmission, pds: Pds, diag
         except KeyError:
             axes.append(axis)
             continue
-        source = CycleSignals(axis, grid, pds, transmission, mode)
-        sig = source.at(grid.x, grid.x)
-        delta = np.zeros(grid.x.size)
+        sig = CycleSignals(axis, grid, pds, transmission, mode).at(grid.x, grid.x)
+        load, motor = np.zeros(grid.x.size), np.zeros(grid.x.size)
         for fitted in diag.result.added:
-            e = EFFECTS[fitted.effect]
-            if e.load_side:
-                delta += e.contribution(sig, {k: v.value for k, v in fitted.params.items()})
-        delta = np.concatenate((delta, delta[: cycle.t.size - grid.x.size]))
-        coupling = Coupling.of(transmission)
-        share = efficiency_factor(axis, coupling, mode) * axis.tau + transmission.ratio * delta
+            e = placed(fitted)
+            if e.measurement:
+                continue
+            delta = e.contribution(sig, {k: v.value for k, v in fitted.params.items()})
+            if e.side == "load" and e.torque:
+                load += i * delta / sig.factor
+            else:
+                motor += delta
+
+        def closed(v: np.ndarray) -> np.ndarray:
+            return np.concatenate((v, v[: cycle.t.size - grid.x.size]))
+
+        loaded = replace(axis, tau=axis.tau + closed(load))
+        share = efficiency_factor(loaded, coupling, mode) * loaded.tau + i * closed(motor)
         tau = share / efficiency_factor(replace(axis, tau=share), coupling, mode)
         axes.append(replace(axis, tau=tau))
     return with_axes(cycle, tuple(axes))
+
+
+def placed(fitted: FittedEffect) -> Effect:
+    """The library effect of a fitted one, at the side it was fitted on."""
+    return KINDS[fitted.effect](fitted.side)
 
 
 def resize_with_effects(cycle: LoadCycle, catalog: Catalog, diagnosis: Diagnosis,
@@ -220,7 +241,7 @@ def study_document(diagnosis: Diagnosis, cycle_file: str, catalog_file: str,
     return {
         "cycle": cycle_file, "catalog": catalog_file, "measured": measured_file,
         "pds": diagnosis.pds, "transmission": diagnosis.transmission,
-        "added": {a.axis: [{"effect": f.effect,
+        "added": {a.axis: [{"effect": f.effect, "side": f.placement.side,
                             "params": {k: {"value": v.value, "uncertainty": v.uncertainty,
                                            "unit": v.unit} for k, v in f.params.items()}}
                            for f in a.result.added] for a in diagnosis.axes},
@@ -251,15 +272,24 @@ def load_study(path: str | os.PathLike) -> dict[str, Any]:
             raise KaplaneError(origin, f"added.{axis}", "a list of effects", shorten(items))
         for i, item in enumerate(items):
             eid = item.get("effect") if isinstance(item, dict) else None
-            if eid not in EFFECTS:
+            if not isinstance(eid, str) or eid not in KINDS:
                 raise KaplaneError(origin, f"added.{axis}[{i}].effect",
-                                   "an effect id: " + ", ".join(EFFECTS), shorten(eid))
+                                   "an effect: " + ", ".join(KINDS), shorten(eid))
+            side = item.get("side", "either")
+            if side != "either" and side not in KINDS[eid].sides:
+                raise KaplaneError(origin, f"added.{axis}[{i}].side",
+                                   "either or " + " or ".join(KINDS[eid].sides), shorten(side))
     return doc
 
 
 def added_ids(document: Mapping[str, Any]) -> dict[str, tuple[str, ...]]:
-    """The effect ids a study has added, per axis."""
-    return {str(axis): tuple(item["effect"] for item in items)
+    """The effects a study has added, per axis: `kind@side` where the side was decided."""
+    def name(item: Mapping[str, Any]) -> str:
+        side = item.get("side", "either")
+        return item["effect"] if side == "either" or len(KINDS[item["effect"]].sides) < 2 \
+            else f"{item['effect']}@{side}"
+
+    return {str(axis): tuple(name(item) for item in items)
             for axis, items in (document.get("added") or {}).items()}
 
 

@@ -76,7 +76,8 @@ def synthesize(cycle: LoadCycle, pds: Pds, transmission: Transmission,
             elif h.effect == "kt":
                 scale *= 1.0 + float(h.params["kt_error"])
             elif h.effect != "delay":
-                tau = tau + effect(h.effect).contribution(sig, h.params)
+                e = effect(h.effect)
+                tau = tau + e.contribution(sig, {**e.defaults(source), **h.params})
         tau = scale * tau + rng.normal(0.0, settings.noise * pds.tau_rated, n)
         if settings.quantum > 0:
             tau = np.round(tau / settings.quantum) * settings.quantum

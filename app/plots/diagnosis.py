@@ -13,9 +13,10 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from app.diagnose.effects import EFFECTS
-from app.diagnose.identify import AxisResult, Candidate, ErrorFigures, ParamValue, PhaseRow
-from app.diagnose.study import AxisDiagnosis, Diagnosis
+from app.diagnose.fitting import ParamValue
+from app.diagnose.identify import AxisResult, Candidate
+from app.diagnose.residuals import NOISE_MARGIN, ErrorFigures, PhaseRow
+from app.diagnose.study import AxisDiagnosis, Diagnosis, placed
 from app.plots.labels import TIME_LABEL, axis_color
 from app.plots.spec import FigureSpec, Markers, Panel, RefLine, Series
 
@@ -28,12 +29,26 @@ def heading(d: Diagnosis, digits: int = 6) -> str:
 
 def param_text(params: Mapping[str, ParamValue]) -> str:
     """`F_c = 0.05 ± 0.00019 N*m` for each parameter (uncertainty: 3 standard uncertainties; units
-    as in the JSON and the study YAML)."""
+    as in the JSON and the study YAML); a value is given to the resolution its uncertainty allows,
+    so that noise below it shows as 0, and an exact one (an order) without ±."""
     def unit(u: str) -> str:
         return "" if u == "1" else " " + u
 
-    return ", ".join(f"{k} = {v.value:.4g} ± {v.uncertainty:.2g}{unit(v.unit)}"
-                     for k, v in params.items())
+    return ", ".join(f"{k} = {value_text(v)}{unit(v.unit)}" for k, v in params.items())
+
+
+def value_text(v: ParamValue) -> str:
+    """`0.05 ± 0.00019`, `0 ± 0.0021` for a value far below its uncertainty, `12` when exact."""
+    if v.uncertainty == 0 or not math.isfinite(v.uncertainty):
+        return f"{v.value:.4g}"
+    resolution = 10 ** (math.floor(math.log10(v.uncertainty)) - 2)
+    value = round(v.value / resolution) * resolution
+    return f"{0.0 if value == 0 else value:.4g} ± {v.uncertainty:.2g}"
+
+
+def gain_text(gain: float) -> str:
+    """A held-out gain in units of σ², to two decimals (smaller is 0: below the noise)."""
+    return f"{max(round(gain, 2), 0.0) + 0.0:.2f}" if abs(gain) < 1e3 else f"{gain:.3g}"
 
 
 def figures_text(f: ErrorFigures) -> str:
@@ -52,22 +67,45 @@ def phase_lines(phases: Sequence[PhaseRow]) -> list[str]:
 
 
 def candidate_mark(c: Candidate, r: AxisResult) -> str:
-    """`+` recommended (selected), `ok` acceptable on its own, blank when refused."""
-    return "+" if c.effect in r.selected else ("ok" if c.accepted else "")
+    """`+` selected, `≈` in a group the data cannot tell apart, `ok` acceptable on its own but
+    explained by the others, blank when refused."""
+    if c.effect in r.selected:
+        return "+"
+    if any(c.effect in g.effects for g in r.ambiguous):
+        return "≈"
+    return "ok" if c.accepted else ""
+
+
+def side_text(c: Candidate) -> str:
+    """`load side`, `motor side` or `either side` for an effect that may act on both."""
+    return f"{c.placement.side} side" if c.placement.why else ""
 
 
 def verdict_lines(r: AxisResult) -> list[str]:
-    """What the diagnosis concludes: effects to add, ambiguous groups with the motion that would
-    separate them, structure left unexplained, or nothing significant missing."""
+    """What the diagnosis concludes, in the order the ladder tells it: the effects to add with
+    where they act and their evidence (and runner-up), groups the data cannot tell apart (one of
+    them kept in the working model, not credited), structure left, or nothing missing."""
     out = []
-    if r.selected:
-        out.append("add: " + ", ".join(r.selected))
-    out += [f"ambiguous: {', '.join(g.effects)} — to separate them: {g.separating_motion}"
-            for g in r.ambiguous]
+    chosen = [c for c in r.candidates if c.effect in r.selected]
+    if chosen:
+        out.append("add: " + ", ".join(c.effect + (f" ({side_text(c)})" if side_text(c) else "")
+                                      for c in chosen))
+    for c in chosen:
+        if c.placement.why:
+            out.append(f"  {c.effect} where: {c.placement.why}")
+        if c.runner_up:
+            u = c.runner_up
+            out.append(f"  {c.effect} over {u.effect}: {u.effect} explains {100 * u.share:.0f} % "
+                       f"of it; {c.effect} is better by {u.comparison.text()}")
+    for g in r.ambiguous:
+        out.append(f"ambiguous: {', '.join(g.effects)} — {g.evidence}; {g.kept} kept in the "
+                   f"working model, not credited; to separate them: {g.separating_motion}")
     if r.unexplained:
-        out.append(f"structured residual left unexplained: {r.where}")
+        out.append(f"structured residual left unexplained ({r.final.repeatable:.2f}σ² repeats "
+                   f"every period): {r.where}")
     if r.nothing_missing:
-        out.append("nothing significant missing: the residual is at the noise level and white")
+        out.append(f"nothing significant missing: the residual is at the noise level (its "
+                   f"repeatable part is below {100 * NOISE_MARGIN:.0f} % of σ²)")
     return out
 
 
@@ -82,7 +120,7 @@ def margin_lines(axis: str, r: AxisResult,
     """`with coulomb F_c = …: axis x m_tau_rated falls from 1.200 to 1.177`, for each margin of
     the pair that the added load-side effects change."""
     load = "; ".join(f"{x.effect} {param_text(x.params)}" for x in r.added
-                     if EFFECTS[x.effect].load_side)
+                     if not placed(x).measurement)
     out = []
     for k, (b, v) in margins.items():
         if math.isfinite(b) and math.isfinite(v) and abs(v - b) > 1e-9 * abs(b):

@@ -11,7 +11,7 @@ from diagnose_cases import PDS_ID, TR_ID
 from scipy.integrate import cumulative_trapezoid
 from scipy.signal import lsim
 
-from app.diagnose.effects import EFFECTS, CycleSignals, effect
+from app.diagnose.effects import EFFECT_NAMES, EFFECTS, CycleSignals, effect
 from app.diagnose.study import pair_of
 from app.engine.timedomain import pair_trace
 from app.model.cycle import build_cycle
@@ -31,31 +31,62 @@ def signals(arm, pair):
 
 
 def test_every_effect_documents_itself():
-    assert list(EFFECTS) == ["coulomb", "viscous", "stribeck", "inertia", "payload", "gravity",
-                             "efficiency", "cogging", "delay", "kt", "compliance"]
-    for e in EFFECTS.values():
+    assert list(EFFECTS) == ["coulomb", "viscous", "stribeck", "inertia", "offset", "payload",
+                             "static", "efficiency", "cogging", "delay", "kt", "compliance"]
+    for name in EFFECT_NAMES:
+        e = effect(name)
         assert e.meaning.endswith(".") and e.signature.endswith(".") and e.follows
         for p in e.params:
             assert p.unit and p.meaning and p.admissible
         assert set(e.nonlinear) <= {p.name for p in e.params}
-    with pytest.raises(KeyError, match="known: coulomb"):
-        effect("backlash")
+    assert effect("coulomb@load").side == "load" and effect("coulomb").side == "motor"
+    assert effect("coulomb@motor").params[0].meaning.endswith("motor shaft")
+    for bad in ("backlash", "payload@motor", "coulomb@rail"):
+        with pytest.raises(KeyError, match="known: coulomb"):
+            effect(bad)
 
 
 def test_friction_and_inertia_regressors_are_their_formulas(signals):
     source, sig = signals
     w = source.omega_m
     eps = 0.01 * np.max(np.abs(w))
-    np.testing.assert_allclose(effect("coulomb").contribution(sig, {"F_c": 0.2}),
-                               0.2 * np.tanh(w / eps), rtol=1e-12)
-    np.testing.assert_allclose(effect("viscous").contribution(sig, {"b": 3e-4}), 3e-4 * w,
+    np.testing.assert_allclose(effect("coulomb@motor").contribution(sig, {"F_c": 0.2,
+                                                                         "omega_e": 3.0}),
+                               0.2 * np.tanh(w / 3.0), rtol=1e-12)
+    np.testing.assert_allclose(effect("viscous@motor").contribution(sig, {"b": 3e-4}), 3e-4 * w,
                                rtol=1e-12)
-    np.testing.assert_allclose(effect("stribeck").contribution(sig, {"F_s": 0.1, "omega_s": 30}),
-                               0.1 * np.tanh(w / eps) * np.exp(-(w / 30) ** 2), rtol=1e-12)
-    np.testing.assert_allclose(effect("inertia").contribution(sig, {"dJ": 2e-5}),
+    np.testing.assert_allclose(
+        effect("stribeck@motor").contribution(sig, {"F_s": 0.1, "omega_s": 30}),
+        0.1 * np.tanh(w / eps) * np.exp(-(w / 30) ** 2), rtol=1e-12)
+    np.testing.assert_allclose(effect("inertia@motor").contribution(sig, {"dJ": 2e-5}),
                                2e-5 * source.alpha_m, rtol=1e-12)
+    np.testing.assert_allclose(effect("offset@motor").contribution(sig, {"tau_0": 0.01}),
+                               np.full(w.size, 0.01), rtol=1e-12)
     np.testing.assert_allclose(effect("kt").contribution(sig, {"kt_error": 0.1}),
                                0.1 * source.tau_m, rtol=1e-12)
+
+
+@pytest.mark.parametrize("name, values, load_torque", [
+    ("coulomb@load", {"F_c": 2.0, "omega_e": 0.05}, lambda w, a: 2.0 * np.tanh(w / 0.05)),
+    ("viscous@load", {"b": 0.4}, lambda w, a: 0.4 * w),
+    ("inertia@load", {"dJ": 3e-3}, lambda w, a: 3e-3 * a),
+    ("offset@load", {"tau_0": 0.5}, lambda w, a: np.full(w.size, 0.5))])
+def test_load_side_effects_equal_the_engine_with_that_load_torque(arm, pair, name, values,
+                                                                  load_torque):
+    # a torque at the load shaft is load torque: the engine run on τ_l + Δτ_l gives the motor
+    # torque, through the ratio and the power-flow efficiency (1/η motoring, η_r braking)
+    pds, tr = pair
+    axis = arm.axes[0]
+    extra = load_torque(axis.omega, axis.alpha)
+    changed = replace(axis, tau=axis.tau + extra)
+    grid = PeriodicGrid.of(arm.t, arm.period)
+    sig = CycleSignals(axis, grid, pds, tr).at(grid.x, grid.x)
+    got = effect(name).contribution(sig, values)
+    want = (pair_trace(changed, pds, tr).tau_m - pair_trace(axis, pds, tr).tau_m)[: grid.x.size]
+    same = (np.sign(changed.tau * changed.omega) == np.sign(axis.tau * axis.omega))[: grid.x.size]
+    assert same.mean() > 0.8
+    np.testing.assert_allclose(got[same], want[same], atol=1e-12)
+    assert np.ptp(sig.factor) > 0  # the arm brakes: the two sides differ on it
 
 
 def test_efficiency_regressor_equals_the_engine_with_another_efficiency(arm, pair, signals):
@@ -91,7 +122,7 @@ def test_payload_and_static_regressors_equal_the_engine_on_a_changed_load(pair):
     np.testing.assert_allclose(effect("payload").contribution(sig, {"dm": 0.5})[same],
                                (heavier_tau - base)[same], atol=1e-12)
     np.testing.assert_allclose(
-        effect("gravity").contribution(sig, {"tau_0": 0.0, "static_scale": 0.1})[same],
+        effect("static").contribution(sig, {"static_scale": 0.1})[same],
         (pair_trace(scaled.axes[0], pds, tr).tau_m - base)[same], atol=1e-12)
     assert same.mean() > 0.9
 
@@ -127,9 +158,11 @@ def test_compliance_is_the_periodic_response_of_a_resonance(pair):
 def test_every_linear_effect_round_trips_its_parameters(signals):
     """coefficients → report gives the user's parameters back (what `identify` reports)."""
     _, sig = signals
-    cases = {"coulomb": {"F_c": 0.1}, "viscous": {"b": 1e-4},
-             "stribeck": {"F_s": 0.1, "omega_s": 9},
-             "inertia": {"dJ": -3e-6}, "gravity": {"tau_0": 0.01, "static_scale": -0.2},
+    cases = {"coulomb@motor": {"F_c": 0.1, "omega_e": 2.0}, "coulomb@load": {"F_c": 1.0,
+                                                                          "omega_e": 0.2},
+             "viscous@load": {"b": 1e-2}, "stribeck@motor": {"F_s": 0.1, "omega_s": 9},
+             "inertia@load": {"dJ": -3e-4}, "offset@motor": {"tau_0": 0.01},
+             "offset@load": {"tau_0": 0.2},
              "efficiency": {"eta_f": 0.8, "eta_r": 0.7}, "kt": {"kt_error": 0.03},
              "cogging": {"amplitude": 0.01, "order": 5, "phase": -1.0},
              "compliance": {"J_r": 1e-5, "f_r": 30, "zeta": 0.05}}
@@ -139,3 +172,7 @@ def test_every_linear_effect_round_trips_its_parameters(signals):
         back = e.report(sig, q, np.zeros((q.size, q.size)), nl, {})
         for name, value in values.items():
             assert back[name][0] == pytest.approx(value, rel=1e-12), (eid, name)
+        if eid.endswith("@load"):  # the same at the motor, as it sees it while driving
+            main = e.params[0].name
+            assert back[f"{main}_at_motor"][0] == pytest.approx(
+                values[main] / (sig.source.ratio ** e.ratio_power * sig.source.eta), rel=1e-12)

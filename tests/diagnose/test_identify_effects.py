@@ -15,11 +15,15 @@ from app.diagnose.synth import Hidden
 
 #: effect, its hidden parameters, the main parameter (recovered within 10 %), sampling settings.
 CASES = [
-    ("coulomb", {"F_c": 0.03}, "F_c", dict(rate=1000, noise=0.005, quantum=1e-3, offset=0.004)),
-    ("viscous", {"b": 1e-4}, "b", dict(rate=2000, noise=0.002, quantum=1e-4, offset=0.002)),
-    ("stribeck", {"F_s": 0.03, "omega_s": 20.0}, "F_s", dict(rate=2000, noise=0.005, offset=0.003)),
-    ("inertia", {"dJ": 1e-5}, "dJ", dict(rate=1000, noise=0.01, quantum=1e-3, offset=0.005)),
-    ("gravity", {"tau_0": 0.02, "static_scale": 0.1}, "tau_0", dict(rate=2000, noise=0.005)),
+    ("coulomb@motor", {"F_c": 0.03, "omega_e": 2.0}, "F_c",
+     dict(rate=1000, noise=0.005, quantum=1e-3, offset=0.004)),
+    ("coulomb@load", {"F_c": 0.3, "omega_e": 0.3}, "F_c",
+     dict(rate=1000, noise=0.005, quantum=1e-3, offset=0.004)),
+    ("viscous@motor", {"b": 1e-4}, "b", dict(rate=2000, noise=0.002, quantum=1e-4, offset=0.002)),
+    ("inertia@motor", {"dJ": 1e-5}, "dJ", dict(rate=1000, noise=0.01, quantum=1e-3, offset=0.005)),
+    ("inertia@load", {"dJ": 1e-3}, "dJ", dict(rate=1000, noise=0.005, quantum=1e-3, offset=0.005)),
+    ("offset@motor", {"tau_0": 0.02}, "tau_0", dict(rate=2000, noise=0.005)),
+    ("static", {"static_scale": 0.1}, "static_scale", dict(rate=2000, noise=0.005)),
     ("efficiency", {"eta": 0.8}, "eta_f", dict(rate=1000, noise=0.005, quantum=1e-3)),
     ("cogging", {"amplitude": 0.01, "order": 6, "phase": 0.5}, "amplitude",
      dict(rate=4000, noise=0.005, quantum=1e-3, offset=0.001)),
@@ -34,21 +38,24 @@ def arm_light():
     return arm_cycle(inertia=0.002, weight=0.3)
 
 
-@pytest.mark.parametrize("effect_id, params, main, settings", CASES, ids=[c[0] for c in CASES])
-def test_hidden_effect_is_found_recovered_and_explains_the_error(arm, catalog, effect_id, params,
+@pytest.mark.parametrize("name, params, main, settings", CASES, ids=[c[0] for c in CASES])
+def test_hidden_effect_is_found_recovered_and_explains_the_error(arm, catalog, name, params,
                                                                  main, settings):
-    seed = 100 + [c[0] for c in CASES].index(effect_id)
+    seed = 100 + [c[0] for c in CASES].index(name)
     settings = {"periods": 4, **settings}
-    d = run(arm, catalog, [Hidden(effect_id, params)], seed=seed, **settings)
+    effect_id, _, side = name.partition("@")
+    d = run(arm, catalog, [Hidden(name, params)], seed=seed, **settings)
     r = d.axes[0].result
     assert r.candidates[0].effect == effect_id
     first = r.candidates[0]
+    if side:  # the arm brakes: the trace tells where the effect acts
+        assert first.placement.side == side, first.placement
     truth = dict(params)
     if effect_id == "efficiency":
         truth = {"eta_f": params["eta"], "eta_r": params["eta"], "asymmetry": 0.0}
-    for name, value in truth.items():
-        got = first.params[name]
-        assert abs(got.value - value) <= got.uncertainty, (name, got, value)
+    for param, value in truth.items():
+        got = first.params[param]
+        assert abs(got.value - value) <= got.uncertainty, (param, got, value)
     assert abs(first.params[main].value - truth[main]) <= 0.1 * abs(truth[main])
     if effect_id == "kt":
         # τ_model is the engine's load share plus the rotor's inertia torque, so a torque-constant
@@ -57,7 +64,7 @@ def test_hidden_effect_is_found_recovered_and_explains_the_error(arm, catalog, e
     else:
         assert r.selected == (effect_id,)
     assert not r.unexplained and not r.nothing_missing
-    after = run(arm, catalog, [Hidden(effect_id, params)], added=[effect_id], seed=seed,
+    after = run(arm, catalog, [Hidden(name, params)], added=[effect_id], seed=seed,
                 **settings).axes[0].result
     assert after.nothing_missing and not after.selected
     assert after.ladder[-1].rms <= 1.02 * after.noise
@@ -65,10 +72,17 @@ def test_hidden_effect_is_found_recovered_and_explains_the_error(arm, catalog, e
 
 
 PAIRS = [
-    (Hidden("coulomb", {"F_c": 0.02}), Hidden("inertia", {"dJ": 8e-6})),
-    (Hidden("viscous", {"b": 8e-5}), Hidden("cogging", {"amplitude": 0.008, "order": 9})),
-    (Hidden("gravity", {"tau_0": 0.015}), Hidden("delay", {"d": 0.003})),
+    (Hidden("coulomb@motor", {"F_c": 0.02, "omega_e": 2.0}),
+     Hidden("inertia@motor", {"dJ": 8e-6})),
+    (Hidden("viscous@motor", {"b": 8e-5}), Hidden("cogging", {"amplitude": 0.008, "order": 9})),
+    (Hidden("offset@motor", {"tau_0": 0.015}), Hidden("delay", {"d": 0.003})),
+    (Hidden("coulomb@motor", {"F_c": 0.02, "omega_e": 2.0}),
+     Hidden("stribeck@motor", {"F_s": 0.03, "omega_s": 20.0})),
 ]
+
+
+def kind(h: Hidden) -> str:
+    return h.effect.partition("@")[0]
 
 
 @pytest.mark.parametrize("pair", PAIRS, ids=["+".join(h.effect for h in p) for p in PAIRS])
@@ -76,27 +90,32 @@ def test_pairs_of_effects_are_both_found(arm, catalog, pair):
     d = run(arm, catalog, list(pair), seed=200 + PAIRS.index(pair), rate=2000, noise=0.005,
             quantum=1e-3, offset=0.003, periods=4)
     r = d.axes[0].result
-    assert set(r.selected) == {h.effect for h in pair}
-    assert {c.effect for c in r.candidates[:2]} == {h.effect for h in pair}
+    assert set(r.selected) == {kind(h) for h in pair}
+    assert {c.effect for c in r.candidates[:2]} == {kind(h) for h in pair}
     assert not r.unexplained
     assert r.ladder[-1].rms <= 1.02 * r.noise
     # each rung of the ladder lowers the error
     rms = [s.rms for s in r.ladder]
     assert all(b < a for a, b in zip(rms, rms[1:]))
+    for h in pair:  # the arm brakes: where each acts is decided, and right
+        side = h.effect.partition("@")[2]
+        assert r.sides[kind(h)] == (side or "motor"), (h, r.sides)
     params = {}
-    after = run(arm, catalog, list(pair), added=list(r.selected), seed=200 + PAIRS.index(pair),
+    added = [f"{k}@{r.sides[k]}" if r.sides[k] in ("load", "motor") else k for k in r.selected]
+    after = run(arm, catalog, list(pair), added=added, seed=200 + PAIRS.index(pair),
                 rate=2000, noise=0.005, quantum=1e-3, offset=0.003, periods=4).axes[0].result
     for fitted in after.added:
         params[fitted.effect] = fitted.params
     for h in pair:
         for name, value in h.params.items():
-            got = params[h.effect][name]
+            got = params[kind(h)][name]
             assert abs(got.value - value) <= max(got.uncertainty, 0.1 * abs(value)), (name, got)
     assert after.nothing_missing
 
 
 def test_error_figures_from_their_definitions(arm, catalog):
-    d = run(arm, catalog, [Hidden("coulomb", {"F_c": 0.03})], seed=300, rate=1000, periods=3)
+    d = run(arm, catalog, [Hidden("coulomb@motor", {"F_c": 0.03, "omega_e": 2.0})], seed=300,
+            rate=1000, periods=3)
     a = d.axes[0]
     res = a.measured - a.model
     assert a.model_figures.rms == pytest.approx(np.sqrt(np.mean(res ** 2)), rel=1e-12)
@@ -115,15 +134,14 @@ def test_error_figures_from_their_definitions(arm, catalog):
     assert a.result.ladder[0].rms == pytest.approx(a.model_figures.rms, rel=1e-9)
 
 
-@pytest.mark.parametrize("effect_id", ["stribeck", "compliance"])
-def test_scans_on_a_random_subset_of_a_long_trace_find_the_same(arm, catalog, monkeypatch,
-                                                               effect_id):
-    from app.diagnose import identify
+@pytest.mark.parametrize("name", ["coulomb@motor", "compliance"])
+def test_scans_on_a_random_subset_of_a_long_trace_find_the_same(arm, catalog, monkeypatch, name):
+    from app.diagnose import fitting
 
-    _, params, _, settings = next(c for c in CASES if c[0] == effect_id)
-    monkeypatch.setattr(identify, "SCAN_SAMPLES", 3000)
-    r = run(arm, catalog, [Hidden(effect_id, params)], seed=150, periods=4, **settings).axes[0].result
-    assert r.selected == (effect_id,)
+    _, params, _, settings = next(c for c in CASES if c[0] == name)
+    monkeypatch.setattr(fitting, "SCAN_SAMPLES", 3000)
+    r = run(arm, catalog, [Hidden(name, params)], seed=150, periods=4, **settings).axes[0].result
+    assert r.selected == (name.partition("@")[0],)
     for name, value in params.items():
         got = r.candidates[0].params[name]
         assert abs(got.value - value) <= got.uncertainty, (name, got, value)

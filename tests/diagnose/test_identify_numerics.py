@@ -11,10 +11,10 @@ from scipy.linalg import subspace_angles
 from scipy.optimize import lsq_linear
 from scipy.signal import lfilter
 
-from app.diagnose.effects import CycleSignals
-from app.diagnose.identify import (PHASES, canonical_correlation, correlation_length, folds_of,
-                                   noise_level, orthonormal, phase_labels, robust_covariance,
-                                   solve_bounded, structure_test)
+from app.diagnose.fitting import correlation_length, folds_of, robust_covariance
+from app.diagnose.linalg import canonical_correlation, orthonormal, solve_bounded
+from app.diagnose.residuals import PHASES, noise_level, phase_labels, structure_test
+from app.diagnose.signals import CycleSignals
 from app.diagnose.study import pair_of
 from app.model.measurement import PeriodicGrid
 
@@ -67,8 +67,30 @@ def test_noise_level_and_structure_on_known_noise():
         pytest.approx(0.01, rel=0.05)  # one period: second differences
     white = structure_test(noise, u, period, 0.01)
     assert not white.structured and white.mse_ratio == pytest.approx(1.0, abs=0.05)
-    ripple = structure_test(noise + 0.002 * np.sin(2 * np.pi * u), u, period, 0.01)
+    # a ripple of mean square 12.5 % of σ² repeats every period: structure; one of 2 % is
+    # significant on 10,000 samples but below the margin every real comparison needs
+    ripple = structure_test(noise + 0.005 * np.sin(2 * np.pi * u), u, period, 0.01)
     assert ripple.structured and ripple.p_phase < 1e-6
+    assert ripple.repeatable == pytest.approx(0.125, abs=0.03)
+    small = structure_test(noise + 0.002 * np.sin(2 * np.pi * u), u, period, 0.01)
+    assert small.p_phase < 1e-3 and not small.structured
+
+
+@pytest.mark.parametrize("rho", [0.5, 0.95])
+def test_coloured_noise_is_noise(rho):
+    # AR(1) noise of marginal σ = 0.01: its level is estimated, and it is not called structure
+    # (its Ljung-Box p-value is tiny: whiteness is reported, not required)
+    period, rate = 1.0, 2000.0
+    u = np.arange(int(6 * period * rate)) / rate + 0.3
+    rng = np.random.default_rng(5)
+    e = lfilter([np.sqrt(1 - rho ** 2)], [1, -rho], rng.normal(0, 0.01, u.size))
+    smooth = np.sin(2 * np.pi * u)
+    assert noise_level(smooth + e, u, period) == pytest.approx(0.01, rel=0.06)
+    test = structure_test(e, u, period, 0.01)
+    assert test.p_white < 1e-6 and not test.structured
+    bump = structure_test(e + 0.015 * np.exp(-((np.mod(u, 1) - 0.5) / 0.05) ** 2), u, period,
+                          0.01)
+    assert bump.structured
 
 
 def test_folds_are_periods_with_short_ends_merged():

@@ -51,7 +51,7 @@ def test_collinear_effects_come_back_ambiguous_with_the_motion_that_separates_th
     assert not r.selected
     groups = [a for a in r.ambiguous if "coulomb" in a.effects]
     assert len(groups) == 1
-    assert {"coulomb", "gravity"} <= set(groups[0].effects)
+    assert {"coulomb", "offset"} <= set(groups[0].effects)
     assert "both directions" in groups[0].separating_motion
     assert not r.unexplained and not r.nothing_missing
 
@@ -106,17 +106,20 @@ def test_delta_robot_control(delta, catalog):
 
 
 def test_refined_nonlinear_parameters_stay_in_their_admissible_range(delta, catalog, monkeypatch):
-    # scans on a subset, then Gauss-Newton on every sample: a Stribeck speed pushed past the
-    # range searched would mimic Coulomb friction and turn the verdict ambiguous
-    from app.diagnose import identify
-    from app.diagnose.effects import EFFECTS
+    # scans on a subset, then Gauss-Newton on every sample: a smoothing speed pushed past the
+    # range searched would turn Coulomb friction into something else
+    from app.diagnose import fitting
+    from app.diagnose.effects import SMOOTHING_SPAN
 
-    monkeypatch.setattr(identify, "SCAN_SAMPLES", 3000)
+    monkeypatch.setattr(fitting, "SCAN_SAMPLES", 3000)
     _, tr = pair_of(catalog, "PDS4", "G9")
     d = delta_run(delta, catalog, [Hidden("coulomb", {"F_c": 0.03})], seed=1403)
     for a in d.axes:
         r = a.result
         assert r.selected == ("coulomb",) and not r.ambiguous, a.axis
         omega_m_peak = tr.ratio * float(np.max(np.abs(delta.axis(a.axis).omega)))
-        omega_s = next(c for c in r.candidates if c.effect == "stribeck").params["omega_s"].value
-        assert omega_s <= EFFECTS["stribeck"].span[1] * omega_m_peak * (1 + 1e-9), a.axis
+        c = r.candidates[0]
+        k = 1.0 if c.placement.fitted == "motor" else tr.ratio
+        omega_e = c.params["omega_e"].value * k
+        assert SMOOTHING_SPAN[0] * omega_m_peak * (1 - 1e-9) <= omega_e \
+            <= SMOOTHING_SPAN[1] * omega_m_peak * (1 + 1e-9), a.axis

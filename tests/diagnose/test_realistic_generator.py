@@ -154,3 +154,28 @@ def test_side_evidence_is_nil_where_the_trace_cannot_tell(bench):
     delta = bench["delta-4kg-eta_r"]
     s = np.linspace(0.0, 2 * delta.cycle.period, 4000)
     assert side_evidence(delta, "axis1", s, h, 1e-3) > 1e3
+
+
+def test_the_benchmark_scores_verdicts_by_the_truth():
+    from benchmarks.diagnose_realistic import Verdict, categorise, expected
+
+    ids = ("coulomb", "viscous", "kt", "efficiency", "inertia", "offset", "static")
+
+    def v(selected=(), ambiguous=(), unexplained=False):
+        return Verdict(frozenset(selected), tuple(frozenset(a) for a in ambiguous), unexplained,
+                       {}, 1.0)
+
+    coulomb = [expected("coulomb", "load", ids)]
+    assert categorise(coulomb, v({"coulomb"})) == "exact"
+    assert categorise(coulomb, v({"coulomb", "viscous"})) == "superset"
+    assert categorise(coulomb, v()) == "subset"
+    assert categorise(coulomb, v({"viscous"})) == "wrong"
+    assert categorise(coulomb, v({"coulomb"}, unexplained=True)) == "superset"
+    assert categorise(coulomb, v(ambiguous=[{"coulomb", "viscous"}])) == "ambiguous"
+    kt = [expected("kt", "motor", ids), expected("coulomb", "motor", ids)]
+    assert categorise(kt, v({"coulomb"}, [{"kt", "efficiency", "inertia"}])) == "ambiguous-ok"
+    assert categorise([expected("bump", "load", ids)], v(unexplained=True)) == "exact"
+    assert categorise([], v()) == "clean"
+    assert categorise([], v(unexplained=True)) == "false-alarm"
+    assert expected("offset", "motor", ("gravity",)) == ("gravity", "motor")
+    assert expected("static", "load", ids) == ("static", "load")

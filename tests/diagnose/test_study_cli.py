@@ -33,7 +33,8 @@ def test_corrected_cycle_gives_the_engine_the_added_torque(arm, catalog, coulomb
     before = pair_trace(arm.axes[0], pds, tr).tau_m
     after = pair_trace(corrected.axes[0], pds, tr).tau_m
     omega_m = tr.ratio * arm.axes[0].omega
-    expected = f_c * np.tanh(omega_m / (0.01 * np.max(np.abs(omega_m))))
+    omega_e = fitted["coulomb"].params["omega_e"].value
+    expected = f_c * np.tanh(omega_m / omega_e)
     # kt is a measurement effect: it does not enter the load
     np.testing.assert_allclose(after - before, expected, atol=1e-9)
     change = margin_change(arm, corrected, catalog, PDS_ID, TR_ID)["x"]
@@ -43,12 +44,29 @@ def test_corrected_cycle_gives_the_engine_the_added_torque(arm, catalog, coulomb
     assert m_before / m_after == pytest.approx(rms_after / rms_before, rel=1e-6)
 
 
+def test_corrected_cycle_carries_load_side_friction_into_the_load_torque(arm, catalog):
+    # friction on the load side is load torque: τ_l' = τ_l + F tanh(ω_l/ω_ε), exactly, and the
+    # engine refers it to the motor by the new power flow
+    d = run(arm, catalog, [Hidden("coulomb@load", {"F_c": 0.3, "omega_e": 0.3})],
+            added=["coulomb@load"], seed=501, rate=1000, periods=3)
+    pds, tr = pair_of(catalog, PDS_ID, TR_ID)
+    fitted = d.axes[0].result.added[0]
+    assert fitted.side == "load" and fitted.placement.side == "load"
+    f_c, omega_e = fitted.params["F_c"].value, fitted.params["omega_e"].value
+    assert f_c == pytest.approx(0.3, rel=0.05)
+    corrected = corrected_cycle(arm, tr, pds, d)
+    axis = arm.axes[0]
+    np.testing.assert_allclose(corrected.axes[0].tau,
+                               axis.tau + f_c * np.tanh(axis.omega / omega_e), atol=1e-12)
+
+
 def test_study_saves_and_loads_the_added_effects(tmp_path, coulomb_added):
     path = study_path(tmp_path / "arm.yaml")
     assert path.name == "arm.study.yaml"
     save_study(path, study_document(coulomb_added, "arm.yaml", "paper.yaml", "trace.csv"))
     doc = load_study(path)
-    assert added_ids(doc) == {"x": ("coulomb", "kt")}
+    # the side each effect was found on comes back with it
+    assert added_ids(doc) == {"x": ("coulomb@motor", "kt")}
     assert doc["added"]["x"][0]["params"]["F_c"]["unit"] == "N*m"
     path.write_text("pds: PDS4\ntransmission: G9\nadded:\n  x:\n  - effect: backlash\n")
     with pytest.raises(KaplaneError, match=r"added.x\[0\].effect"):
@@ -58,7 +76,7 @@ def test_study_saves_and_loads_the_added_effects(tmp_path, coulomb_added):
 def test_unknown_pair_and_effect_are_named(arm, catalog):
     with pytest.raises(KaplaneError, match="one of PDS1"):
         pair_of(catalog, "PDS9", TR_ID)
-    with pytest.raises(KaplaneError, match="an effect id"):
+    with pytest.raises(KaplaneError, match="an effect: coulomb"):
         run(arm, catalog, added=["frictionish"], rate=500, periods=3)
 
 

@@ -95,13 +95,14 @@ def test_ladder_panel_holds_the_diagnosis_steps(case):
 
 def test_verdicts_phases_and_margins_as_text(case):
     bare, added = case
-    assert verdict_lines(bare.axis("axis1").result)[0] == "add: coulomb"
+    assert verdict_lines(bare.axis("axis1").result)[0].startswith("add: coulomb (")
     ra = added.axis("axis1").result
     assert verdict_lines(ra)[-1].startswith("nothing significant missing")
     rows = phase_lines(added.axis("axis1").phases)
     assert [r.split("  ")[0].strip() for r in rows] == [p.phase for p in added.axis("axis1").phases]
     f_c = ra.added[0].params["F_c"]
-    assert param_text(ra.added[0].params) == f"F_c = {f_c.value:.4g} ± {f_c.uncertainty:.2g} N*m"
+    assert param_text(ra.added[0].params).startswith(
+        f"F_c = {f_c.value:.4g} ± {f_c.uncertainty:.2g} N*m, omega_e = ")
     margins = {"m_tau_rated": (1.2, 1.1), "m_v": (3.0, 3.0), "m_jt": (math.nan, math.nan),
                "m_tau_peak": (1.0, 1.25)}
     assert margin_lines("axis1", ra, margins) == [
@@ -117,3 +118,17 @@ def test_figure_exports_through_matplotlib(case, tmp_path):
     path = tmp_path / "diagnosis.png"
     save(diagnosis_figure(case[1], "axis1"), path)
     assert path.stat().st_size > 10_000 and path.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_values_show_only_the_digits_their_uncertainty_allows():
+    # float noise below a parameter's own resolution shows as 0; an exact value without ±
+    from app.diagnose.fitting import ParamValue
+    from app.plots.diagnosis import gain_text, value_text
+
+    assert value_text(ParamValue(5.82e-14, 0.0031, "1")) == "0 ± 0.0031"
+    assert value_text(ParamValue(-6.94e-14, 0.0031, "1")) == "0 ± 0.0031"
+    assert value_text(ParamValue(0.05012345, 0.00022, "N*m")) == "0.05012 ± 0.00022"
+    assert value_text(ParamValue(12.0, 0.0, "1")) == "12"
+    assert gain_text(1.12e-14) == "0.00" and gain_text(-3e-15) == "0.00"
+    assert gain_text(3.456) == "3.46"
+

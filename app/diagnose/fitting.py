@@ -1,0 +1,398 @@
+"""Fits of sets of effects on one axis of a measured trace (E7): bounded linear least squares
+with held-out folds and a block-robust covariance, 1-D scans of the nonlinear parameters scored by
+projection, and Gauss-Newton refinement on every sample.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from app.diagnose.effects import EFFECTS, Delay, Effect
+from app.diagnose.residuals import noise_level
+from app.diagnose.linalg import (apply, cross, inner, orthonormal, project, projection_gain,
+                                 solve_bounded)
+from app.diagnose.signals import CycleSignals, Signals
+
+#: Reported uncertainties are this many standard uncertainties.
+COVERAGE = 3.0
+#: Scans project on a random subset of this many samples when the trace is longer.
+SCAN_SAMPLES = 20000
+#: A scan stops refining what explains less than this share of the noise variance.
+SCAN_FLOOR = 0.005
+MIN_BLOCK_FOLDS = 5
+
+Term = tuple[Effect, dict[str, float]]
+
+
+@dataclass(frozen=True)
+class ParamValue:
+    """A fitted parameter: value, uncertainty (`COVERAGE` standard uncertainties), SI unit."""
+
+    value: float
+    uncertainty: float
+    unit: str
+
+
+def columns(e: Effect, sig: Signals, nl: Mapping[str, float]) -> np.ndarray:
+    """The effect's regressor on these signals, built once (scans call `e.columns` directly)."""
+    key = (e.key, tuple(sorted(nl.items())))
+    if key not in sig.cache:
+        sig.cache[key] = e.columns(sig, nl)
+    return sig.cache[key]
+
+
+@dataclass
+class Fit:
+    terms: list[Term]
+    q: np.ndarray
+    cov: np.ndarray
+    slices: list[slice]
+    kept: list[np.ndarray]
+    lo: np.ndarray
+    hi: np.ndarray
+    residual: np.ndarray
+    sse: float
+    heldout: np.ndarray
+    nl_sd: list[dict[str, float]]
+    sig: Signals
+    delay: float
+    corr_length: int
+
+
+class AxisProblem:
+    """One axis: measured torque `y` at cycle times `u`, folds, and fits of sets of effects."""
+
+    def __init__(self, source: CycleSignals, u: np.ndarray, t: np.ndarray, y: np.ndarray,
+                 theta: np.ndarray | None = None, time_scale: float = 1.0):
+        self.source, self.u, self.t, self.y, self.theta = source, u, t, y, theta
+        self.time_scale = time_scale
+        self.n = y.size
+        self.folds = folds_of(u, source.grid.period)
+        self._signals: dict[float, Signals] = {}
+        self.noise = noise_level(y, u, source.grid.period)
+        self._subset: np.ndarray | None = None
+
+    def signals(self, d: float = 0.0) -> Signals:
+        """The model's signals with the torque lagging the motion by d trace seconds."""
+        key = round(d, 12)
+        if key not in self._signals:
+            if len(self._signals) > 8:
+                self._signals.clear()
+            self._signals[key] = self.source.at(self.u - d * self.time_scale, self.t, self.theta)
+        return self._signals[key]
+
+    def fit(self, terms: Sequence[Term], detail: bool = True) -> Fit:
+        """Bounded least squares of the residual on the terms' regressors; with `detail`, also
+        the held-out error per fold and a covariance robust to correlated residuals (nonlinear
+        parameters included)."""
+        terms = list(terms)
+        d = next((nl["d"] for e, nl in terms if e.shift), 0.0)
+        sig = self.signals(d)
+        z = self.y - sig.tau_model
+        cols, slices, kept, los, his = [], [], [], [], []
+        start = 0
+        for e, nl in terms:
+            if e.shift:
+                slices.append(slice(start, start))
+                kept.append(np.zeros(0, dtype=bool))
+                continue
+            x = columns(e, sig, nl)
+            lo, hi = e.bounds(sig)
+            keep = np.any(x != 0.0, axis=0)
+            cols.append(x[:, keep])
+            los.append(lo[keep])
+            his.append(hi[keep])
+            slices.append(slice(start, start + int(keep.sum())))
+            kept.append(keep)
+            start += int(keep.sum())
+        x = np.column_stack(cols) if cols else np.zeros((self.n, 0))
+        lo = np.concatenate(los) if los else np.zeros(0)
+        hi = np.concatenate(his) if his else np.zeros(0)
+        q, heldout, gram = solve_with_folds(x, z, lo, hi,
+                                            self.folds if detail else [slice(0, self.n)])
+        residual = z - apply(x, q)
+        if not detail:
+            return Fit(terms, q, np.zeros((q.size, q.size)), slices, kept, lo, hi, residual,
+                        inner(residual, residual), heldout, [{} for _ in terms], sig, d, 1)
+        jac, nl_index = [x], []
+        for ti, (e, nl) in enumerate(terms):
+            for name in nl:
+                if name == "order":
+                    continue
+                jac.append(self._derivative(terms, q, slices, kept, ti, name, sig, x)[:, None])
+                nl_index.append((ti, name))
+        corr = correlation_length(residual)
+        cov_full = robust_covariance(np.column_stack(jac), residual, corr,
+                                     gram if len(jac) == 1 else None)
+        p = x.shape[1]
+        nl_sd: list[dict[str, float]] = [{} for _ in terms]
+        for k, (ti, name) in enumerate(nl_index):
+            nl_sd[ti][name] = float(np.sqrt(max(cov_full[p + k, p + k], 0.0)))
+        return Fit(terms, q, cov_full[:p, :p], slices, kept, lo, hi, residual,
+                    inner(residual, residual), heldout, nl_sd, sig, d, corr)
+
+    def _derivative(self, terms, q, slices, kept, ti, name, sig, x) -> np.ndarray:
+        """∂(prediction)/∂(nonlinear parameter), by central differences."""
+        e, nl = terms[ti]
+        value = nl[name]
+        if e.shift:
+            prediction = sig.tau_model + apply(x, q)
+            return -np.gradient(prediction, self.t)
+        h = 1e-3 * abs(value) if value else 1e-6
+        qi = q[slices[ti]]
+        out = []
+        for v in (value + h, value - h):
+            trial = dict(nl, **{name: v})
+            out.append(apply(e.columns(sig, trial)[:, kept[ti]], qi))
+        return (out[0] - out[1]) / (2 * h)
+
+    def refine(self, terms: list[Term], steps: int = 2, index: int = -1) -> list[Term]:
+        """Gauss-Newton on one term's continuous nonlinear parameters (the last by default), on
+        every sample (the scans may have used a subset): the residual regressed on the design and
+        the derivatives of the prediction with respect to them; a step is kept only when it
+        lowers the error."""
+        ti = index % len(terms)
+        e, nl = terms[ti]
+        names = [n for n in nl if n != "order"]
+        if e.shift or not names:
+            return terms
+        span = e.nl_bounds(self.signals(0.0))
+        fit = self.fit(terms, detail=False)
+        for _ in range(steps):
+            x = design(fit)
+            d = [self._derivative(terms, fit.q, fit.slices, fit.kept, ti, n, fit.sig, x)
+                 for n in names]
+            jac = np.column_stack([x, *d])
+            scale = np.sqrt(np.einsum("ij,ij->j", jac, jac) / self.n)
+            scale = np.where(scale > 0, scale, 1.0)
+            js = jac / scale
+            step = np.linalg.lstsq(cross(js, js), project(js, fit.residual), rcond=1e-12)[0] / scale
+            new = dict(nl)
+            for k, n in enumerate(names):
+                lo, hi = span.get(n, (-np.inf, np.inf))
+                lo, hi = max(0.5 * nl[n], lo), min(2.0 * nl[n], hi)
+                new[n] = float(np.clip(nl[n] + step[x.shape[1] + k], lo, max(lo, hi)))
+            trial = terms[:ti] + [(e, new)] + terms[ti + 1:]
+            trial_fit = self.fit(trial, detail=False)
+            if trial_fit.sse >= fit.sse:
+                break
+            terms, nl, fit = trial, new, trial_fit
+        return terms
+
+    def polish(self, terms: list[Term]) -> list[Term]:
+        """Every term's continuous nonlinear parameters refined with all the others in (a
+        smoothing speed scanned before a later effect came in is refitted with it)."""
+        for ti in range(len(terms)):
+            terms = self.refine(terms, index=ti)
+        return terms
+
+    def contribution(self, fit: Fit, ti: int) -> np.ndarray:
+        """The torque the fit's term `ti` adds (for `delay`: the change of the whole prediction)."""
+        e, nl = fit.terms[ti]
+        if e.shift:
+            others = [t for t in fit.terms if not t[0].shift]
+            return self.prediction(fit) - self.prediction(self.fit(others))
+        x = columns(e, fit.sig, nl)[:, fit.kept[ti]]
+        return apply(x, fit.q[fit.slices[ti]])
+
+    def prediction(self, fit: Fit) -> np.ndarray:
+        return self.y - fit.residual
+
+    def params(self, fit: Fit, ti: int) -> dict[str, ParamValue]:
+        """The user's parameters of term `ti`, corrected for a fitted torque-constant error."""
+        e, nl = fit.terms[ti]
+        units = {p.name: p.unit for p in e.params}
+        if e.shift:
+            return {"d": ParamValue(nl["d"], COVERAGE * fit.nl_sd[ti].get("d", 0.0), "s")}
+        keep = fit.kept[ti]
+        q = np.zeros(keep.size)
+        q[keep] = fit.q[fit.slices[ti]]
+        cov = np.zeros((keep.size, keep.size))
+        cov[np.ix_(keep, keep)] = fit.cov[fit.slices[ti], fit.slices[ti]]
+        scale = 1.0
+        if e.id != "kt":
+            for tj, (other, _) in enumerate(fit.terms):
+                if other.id == "kt":
+                    scale = 1.0 + float(fit.q[fit.slices[tj]][0])
+        out = e.report(fit.sig, q / scale, cov / scale ** 2, nl, fit.nl_sd[ti])
+        for i, spec in enumerate(e.params[: keep.size]):
+            if spec.name not in e.nonlinear and not keep[i]:
+                out.pop(spec.name, None)
+        return {n: ParamValue(v, COVERAGE * sd, units.get(n, "")) for n, (v, sd) in out.items()}
+
+    def scan(self, terms: list[Term], e: Effect, base: Fit) -> dict[str, float] | None:
+        """The nonlinear values of `e` that best explain `base`'s residual (None: none to try)."""
+        if e.shift:
+            return self._scan_delay(terms, base)
+        grid = e.nl_grid(base.sig, base.residual)
+        if not grid:
+            return None
+        if len(grid) == 1:
+            return grid[0]
+        sig, residual, basis, weight = self._scan_view(base)
+        best, best_gain = None, -np.inf
+        for nl in grid:
+            gain = projection_gain(e.columns(sig, nl), basis, residual)
+            if gain > best_gain:
+                best, best_gain = nl, gain
+        if weight * best_gain < SCAN_FLOOR * self.noise ** 2 * self.n:
+            return best  # nothing there to refine
+        if e.id == "compliance" and best is not None:
+            for zeta in e.zetas:
+                nl = dict(best, zeta=zeta)
+                gain = projection_gain(e.columns(sig, nl), basis, residual)
+                if gain > best_gain:
+                    best, best_gain = nl, gain
+        for name in best or {}:
+            if name == "order":
+                continue
+            values = sorted({g[name] for g in grid} | ({best[name]} if name == "zeta" else set()))
+            if name == "zeta":
+                values = sorted(set(values) | set(e.zetas))
+            i = values.index(best[name])
+            lo, hi = values[max(i - 1, 0)], values[min(i + 1, len(values) - 1)]
+            best = golden(lambda v: projection_gain(e.columns(sig, dict(best, **{name: v})), basis,
+                                                    residual), best, name, lo, hi)
+        return best
+
+    def _scan_view(self, base: Fit) -> tuple[Signals, np.ndarray, np.ndarray, float]:
+        """What scans project on: the signals, residual and model basis at a random subset of
+        `SCAN_SAMPLES` samples when the trace is longer (random, so that no frequency aliases),
+        and the weight that scales a subset's gain to the whole trace."""
+        if self.n <= SCAN_SAMPLES:
+            return base.sig, base.residual, orthonormal(design(base)), 1.0
+        if self._subset is None:
+            rng = np.random.default_rng(0)
+            self._subset = np.sort(rng.choice(self.n, SCAN_SAMPLES, replace=False))
+        idx = self._subset
+        key = ("subset", round(base.delay, 12))
+        if key not in base.sig.cache:
+            theta = None if self.theta is None else self.theta[idx]
+            base.sig.cache[key] = self.source.at(self.u[idx] - base.delay * self.time_scale,
+                                                 self.t[idx], theta)
+        return (base.sig.cache[key], base.residual[idx], orthonormal(design(base)[idx]),
+                self.n / SCAN_SAMPLES)
+
+
+    def _scan_delay(self, terms: list[Term], base: Fit) -> dict[str, float]:
+        """Gauss-Newton on the lag d: the prediction's time derivative as regressor, refitted at
+        the shifted signals (two steps, or until a step is below a microsecond)."""
+        lo, hi = Delay.limits
+        d = base.delay
+        fit = base
+        for i in range(2):
+            slope = -np.gradient(self.prediction(fit), self.t)
+            step = inner(slope, fit.residual) / max(inner(slope, slope), 1e-300)
+            d = float(np.clip(d + step, lo, hi))
+            if i == 0 and step ** 2 * inner(slope, slope) < SCAN_FLOOR * self.noise ** 2 * self.n:
+                break  # a lag that explains nothing: one linear step is all it is worth
+            fit = self.fit([t for t in terms if not t[0].shift] + [(EFFECTS["delay"], {"d": d})],
+                           detail=False)
+            if abs(step) < 1e-6:
+                break
+        return {"d": d}
+
+
+def golden(gain, nl: dict[str, float], name: str, lo: float, hi: float,
+           steps: int = 8) -> dict[str, float]:
+    """Golden-section search of one nonlinear parameter on [lo, hi] for the largest gain(v)."""
+    r = (np.sqrt(5) - 1) / 2
+    a, b = lo, hi
+    c, d = b - r * (b - a), a + r * (b - a)
+    gc, gd = gain(c), gain(d)
+    for _ in range(steps):
+        if gc > gd:
+            b, d, gd = d, c, gc
+            c = b - r * (b - a)
+            gc = gain(c)
+        else:
+            a, c, gc = c, d, gd
+            d = a + r * (b - a)
+            gd = gain(d)
+    v = c if gc > gd else d
+    return dict(nl, **{name: v}) if max(gc, gd) >= gain(nl[name]) else nl
+
+
+def folds_of(u: np.ndarray, period: float) -> list[slice]:
+    """Held-out folds: one per period of the trace (a partial period at either end joins its
+    neighbour when shorter than half a period), or blocked segments with fewer than three."""
+    k = np.floor(u / period).astype(int)
+    edges = list(np.flatnonzero(np.diff(k)) + 1)
+    half = 0.5 * u.size * period / max(u[-1] - u[0], period)
+    if edges and edges[0] < half:
+        edges.pop(0)
+    if edges and u.size - edges[-1] < half:
+        edges.pop()
+    bounds = np.array([0, *edges, u.size])
+    if bounds.size - 1 < 3:
+        bounds = np.linspace(0, u.size, MIN_BLOCK_FOLDS + 1).astype(int)
+    return [slice(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
+
+
+def solve_with_folds(x: np.ndarray, z: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+                     folds: list[slice]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The bounded fit on all data, the held-out squared error of each fold (fit without it), and
+    the Gram matrix xᵀx. Columns are scaled to unit RMS inside, from that Gram matrix."""
+    p = x.shape[1]
+    grams = [(cross(x[f], x[f]), project(x[f], z[f]), inner(z[f], z[f])) for f in folds]
+    if p == 0:
+        return np.zeros(0), np.array([c for _, _, c in grams]), np.zeros((0, 0))
+    gram = sum(a for a, _, _ in grams)
+    scale = np.sqrt(np.diag(gram) / x.shape[0])
+    scale = np.where(scale > 0, scale, 1.0)
+    outer = np.outer(scale, scale)
+    g, b = gram / outer, sum(c for _, c, _ in grams) / scale
+    lo_s, hi_s = lo * scale, hi * scale
+    q = solve_bounded(g, b, lo_s, hi_s)
+    heldout = np.empty(len(folds))
+    for i, (gf, bf, cf) in enumerate(grams):
+        gf, bf = gf / outer, bf / scale
+        qf = solve_bounded(g - gf, b - bf, lo_s, hi_s)
+        heldout[i] = cf - 2 * qf @ bf + qf @ gf @ qf
+    return q / scale, heldout, gram
+
+
+def correlation_length(r: np.ndarray) -> int:
+    """Lags (tried in powers of two) until the residual's autocorrelation falls below 0.05."""
+    x = r - r.mean()
+    c0 = inner(x, x)
+    if c0 <= 0:
+        return 1
+    lag = 1
+    while lag < x.size // 4:
+        if inner(x[lag:], x[:-lag]) / c0 < 0.05:
+            return lag
+        lag *= 2
+    return lag
+
+
+def robust_covariance(jac: np.ndarray, residual: np.ndarray, corr_length: int,
+                      gram: np.ndarray | None = None) -> np.ndarray:
+    """Sandwich covariance A⁻¹ (Σ_b g_b g_bᵀ) A⁻¹ over contiguous blocks a few correlation lengths
+    long (batch means), so correlated residuals widen the uncertainty as they should; `gram` is
+    A = jacᵀjac when the caller has it."""
+    n, p = jac.shape
+    if p == 0:
+        return np.zeros((0, 0))
+    length = max(4 * corr_length, 16)
+    nb = max(n // length, 2)
+    edges = np.linspace(0, n, nb + 1).astype(int)
+    g = np.add.reduceat(jac * residual[:, None], edges[:-1], axis=0)
+    a = cross(jac, jac) if gram is None else gram
+    scale = np.sqrt(np.diag(a) / n)
+    scale = np.where(scale > 0, scale, 1.0)
+    outer = np.outer(scale, scale)
+    a_inv = np.linalg.pinv(a / outer) / outer
+    return a_inv @ (g.T @ g) @ a_inv * nb / (nb - 1)
+
+
+def design(fit: Fit) -> np.ndarray:
+    cols = [columns(e, fit.sig, nl)[:, k] for (e, nl), k in zip(fit.terms, fit.kept) if not e.shift]
+    return np.column_stack(cols) if cols else np.zeros((fit.residual.size, 0))
+
+
+def delay_column(problem: AxisProblem, fit: Fit) -> np.ndarray:
+    return -np.gradient(problem.prediction(fit), problem.t)[:, None]

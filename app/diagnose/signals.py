@@ -1,0 +1,148 @@
+"""The model's signals of one axis and pair, read at the samples of a measured trace (E7).
+
+Regressors are built from these, never from the noisy measurement: the engine's τ_m(t), the motor
+speed, acceleration and angle, and the load-side shares the effects need (the efficiency factor
+c(t) of the pair's power flow, E2, through which every load-side torque reaches the motor).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from app.engine.timedomain import Coupling, EfficiencyMode, efficiency_factor, pair_trace
+from app.model.catalog import Pds, Transmission
+from app.model.cycle import AxisCycle
+from app.model.measurement import PeriodicGrid
+
+
+@dataclass(frozen=True)
+class Signals:
+    """The model's signals at the samples of a trace (unwrapped cycle times `u`), motor side;
+    `factor` is c(t), the efficiency factor a load-side torque passes through (1/η or η_r)."""
+
+    u: np.ndarray
+    t: np.ndarray
+    omega_m: np.ndarray
+    alpha_m: np.ndarray
+    theta_m: np.ndarray
+    tau_model: np.ndarray
+    factor: np.ndarray
+    load_motoring: np.ndarray
+    load_braking: np.ndarray
+    payload: np.ndarray | None
+    static: np.ndarray | None
+    source: "CycleSignals"
+    #: Regressors already built on these signals, by (effect id, side, nonlinear values).
+    cache: dict = field(default_factory=dict, compare=False, repr=False)
+
+    @property
+    def sample_rate(self) -> float:
+        return float(1.0 / np.median(np.diff(self.t))) if self.t.size > 1 else 1.0
+
+    def at_load(self, torque: np.ndarray) -> np.ndarray:
+        """What a torque acting at the load shaft adds at the motor: c(t) τ / i (eq. 20, E2)."""
+        factor = self.factor if torque.ndim == 1 else self.factor[:, None]
+        return factor * torque / self.source.ratio
+
+
+class CycleSignals:
+    """The engine's τ_m(t) of one axis and pair, with the load-side shares the effects need,
+    kept on the cycle's grid and read at any cycle times (one period repeats)."""
+
+    def __init__(self, axis: AxisCycle, grid: PeriodicGrid, pds: Pds, transmission: Transmission,
+                 mode: EfficiencyMode = "power-flow"):
+        trace = pair_trace(axis, pds, transmission, mode=mode)
+        i = transmission.ratio
+        # The engine's rule for motoring vs braking samples: a probe coupling whose factor is 2
+        # while the motor drives the load and 1 while the load drives the motor.
+        motoring = efficiency_factor(axis, Coupling(i, 0.0, 0.5, 1.0), mode) > 1.5
+        self.grid = grid
+        self.mode = mode
+        self.ratio = i
+        self.eta = transmission.efficiency
+        self.eta_r = transmission.eta_r  # (in the paper mode nothing brakes: its column is 0)
+        o = grid.open
+        self.omega_m, self.alpha_m, self.tau_m = o(trace.omega_m), o(trace.alpha_m), o(trace.tau_m)
+        self.motoring = o(motoring)
+        self.load_motoring = o(np.where(motoring, axis.tau, 0.0) / i)
+        self.load_braking = o(np.where(motoring, 0.0, axis.tau) / i)
+        self.factor = o(efficiency_factor(axis, Coupling.of(transmission), mode))
+        payload = axis.extras.get("dtau_dpayload")
+        self.payload = None if payload is None else self.factor * o(payload) / i
+        static = axis.tau_static
+        self.static = (None if static is None or np.ptp(static) == 0
+                       else self.factor * o(static) / i)
+        x = grid.x
+        steps = 0.5 * (self.omega_m[1:] + self.omega_m[:-1]) * np.diff(x)
+        self.theta = np.concatenate(([0.0], np.cumsum(steps)))
+        self.theta_period = float(self.theta[-1] + 0.5 * (self.omega_m[-1] + self.omega_m[0])
+                                  * (grid.period - x[-1]))
+        self.omega_ref = max(float(np.max(np.abs(self.omega_m))), 1e-12)
+        self.alpha_ref = max(float(np.max(np.abs(self.alpha_m))), 1e-12)
+        self.tau_ref = pds.tau_max
+        a_l, tau_l = o(axis.alpha), o(axis.tau)
+        j_load = max(float(np.einsum("i,i->", tau_l, a_l))
+                     / max(float(np.einsum("i,i->", a_l, a_l)), 1e-30), 0.0) / i ** 2
+        self.j_ref = pds.j_m + transmission.j_t + j_load
+        self._filtered: dict[tuple[float, float], np.ndarray] = {}
+        self._spectra: dict[int, np.ndarray] = {}
+
+    @property
+    def sides_differ(self) -> bool:
+        """Whether a load-side torque reaches the motor other than by a constant factor: only
+        then can a trace tell where an effect acts (the load must drive the motor back, η_r ≠ 1/η)."""
+        return bool(np.ptp(self.factor) > 1e-9 * float(np.max(self.factor)))
+
+    def at(self, u: np.ndarray, t: np.ndarray | None = None,
+           theta_measured: np.ndarray | None = None) -> Signals:
+        """The signals at cycle times `u`; the motor angle is the measured one when given."""
+        u = np.asarray(u, dtype=float)
+        j, j1, w = self.grid.weights(u)
+
+        def read(v: np.ndarray | None) -> np.ndarray | None:
+            return None if v is None else v[j] * (1.0 - w) + v[j1] * w
+
+        if theta_measured is None:
+            period = self.grid.period
+            k = np.floor(u / period)
+            xe = np.append(self.grid.x, period)
+            theta = np.interp(u - k * period, xe, np.append(self.theta, self.theta_period))
+            theta = theta + k * self.theta_period
+        else:
+            theta = theta_measured
+        # the factor switches between two values: read it at the nearer grid point, not blended
+        factor = np.where(w < 0.5, self.factor[j], self.factor[j1])
+        return Signals(u, u if t is None else t, read(self.omega_m), read(self.alpha_m), theta,
+                       read(self.tau_m), factor, read(self.load_motoring),
+                       read(self.load_braking), read(self.payload), read(self.static), self)
+
+    def resonance(self, f: float, zeta: float) -> np.ndarray:
+        """(G − 1) α_m on a uniform grid of one period, G(s) = ω_r²/(s² + 2ζω_r s + ω_r²): the
+        periodic steady state of a load on a spring driven by the motor's acceleration."""
+        key = (round(f, 9), round(zeta, 9))
+        if key not in self._filtered:
+            period = self.grid.period
+            m = int(2 ** np.ceil(np.log2(max(4096, 20 * f * period))))
+            if m not in self._spectra:
+                uniform = np.arange(m) * period / m
+                self._spectra[m] = np.fft.rfft(self.grid.interp(self.alpha_m, uniform))
+            spectrum = self._spectra[m]
+            w = 2 * np.pi * np.arange(spectrum.size) / period
+            wr = 2 * np.pi * f
+            g = wr ** 2 / (wr ** 2 - w ** 2 + 2j * zeta * wr * w)
+            self._filtered[key] = np.fft.irfft(spectrum * (g - 1.0), n=m)
+        return self._filtered[key]
+
+
+def read_uniform(values: np.ndarray, sig: Signals) -> np.ndarray:
+    """Values on a uniform grid of one period, linearly interpolated at the signals' times."""
+    m = values.size
+    key = ("uniform", m)
+    if key not in sig.cache:
+        x = np.mod(sig.u, sig.source.grid.period) * (m / sig.source.grid.period)
+        j = np.minimum(x.astype(int), m - 1)
+        sig.cache[key] = (j, (j + 1) % m, x - j)
+    j, j1, w = sig.cache[key]
+    return values[j] * (1.0 - w) + values[j1] * w
