@@ -31,6 +31,16 @@ def load_inputs(args: argparse.Namespace):
     return (load_cycle(args.cycle or DEFAULT_CYCLE), load_catalog(args.catalog or DEFAULT_CATALOG))
 
 
+def study_files(args: argparse.Namespace) -> tuple[Path, ...]:
+    """The input files of a study run (the cycle and its manifest or CSV, the catalogue, a
+    measured trace), which no output of the run may overwrite."""
+    from app.model.cycle import cycle_files
+
+    measured = getattr(args, "measured", None)
+    return (*cycle_files(args.cycle or DEFAULT_CYCLE), Path(args.catalog or DEFAULT_CATALOG),
+            *((measured,) if measured else ()))
+
+
 def load_sizing(args: argparse.Namespace):
     """The engine's study of the inputs the arguments name."""
     from app.engine.study import size_study

@@ -129,7 +129,7 @@ def run_axis(args: argparse.Namespace) -> int:
 
     spec = replace(load_axis_spec(args.spec), source=_display(Path(args.spec)))
     return _write(axis_cycle(spec, command=_command("axis", spec.source, args.output)),
-                  Path(args.output))
+                  Path(args.output), (args.spec,))
 
 
 def _command(kind: str, *words: str) -> str:
@@ -137,10 +137,13 @@ def _command(kind: str, *words: str) -> str:
     return shlex.join(["kaplane", "cycle", kind, *words[:-1], "-o", _display(Path(words[-1]))])
 
 
-def _write(cycle, target: Path) -> int:
-    """Write a cycle with its provenance as the CSV header, and say so."""
+def _write(cycle, target: Path, inputs: tuple = ()) -> int:
+    """Write a cycle with its provenance as the CSV header, and say so; neither file of the
+    pair may be one of the command's `inputs`."""
     from app.model.cycle import write_cycle
+    from app.model.files import refuse_inputs
 
+    refuse_inputs((target, target.with_suffix(".yaml")), inputs)
     write_cycle(cycle, target, header=f"{cycle.description}\nRegenerate: {cycle.source}")
     print(f"wrote {_display(target)} ({len(cycle.t)} samples, period {cycle.period:g} s)")
     return 0
@@ -168,7 +171,7 @@ def run_urdf(args: argparse.Namespace) -> int:
     cycle = urdf_cycle(model, traj, payload, name=Path(args.output).stem,
                        description=f"{model.name} along {Path(source).name}", command=command,
                        origin=source)
-    return _write(cycle, Path(args.output))
+    return _write(cycle, Path(args.output), (args.robot, source))
 
 
 def run_import(args: argparse.Namespace) -> int:
@@ -196,4 +199,4 @@ def run_import(args: argparse.Namespace) -> int:
     mapping = _override(mapping, "period", args.period, "--period", words)
     command = _command("import", _display(Path(args.source)), *words, args.output)
     return _write(import_cycle(args.source, mapping, Path(args.output).stem, command),
-                  Path(args.output))
+                  Path(args.output), (args.source, args.map))

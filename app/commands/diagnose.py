@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from app.commands.common import (add_study_arguments, add_trace_arguments, load_inputs,
-                                 trace_reading)
+                                 study_files, trace_reading)
 from app.model.errors import KaplaneError
 
 
@@ -77,6 +77,11 @@ def run(args: argparse.Namespace) -> int:
     if args.write_corrected and not args.add:
         raise KaplaneError("--write-corrected", None, "an effect added with --add to correct "
                            "the cycle by", "none")
+    if args.write_corrected:
+        from app.model.files import refuse_inputs
+
+        out = args.write_corrected
+        refuse_inputs((out, out.with_suffix(".yaml")), study_files(args), "--write-corrected")
     cycle, catalog = load_inputs(args)
     trace = trace_reading(args).load(args.measured)
     added = _added(args.add, trace.axis_names)

@@ -5,9 +5,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from app.commands.common import check_range, load_inputs
+from app.commands.common import check_range, load_inputs, study_files
 from app.commands.diagnose import add_pair_arguments
 from app.model.errors import KaplaneError
+from app.model.files import refuse_inputs
 
 #: Most samples a synthetic trace may have (10 periods of a 4 s cycle at 4 kHz are 160,000).
 MAX_SAMPLES = 5_000_000
@@ -96,6 +97,7 @@ def run(args: argparse.Namespace) -> int:
     from app.diagnose.synth import OUTSIDE_LIBRARY, SynthSettings, synthesize
     from app.model.measurement import write_trace
 
+    refuse_inputs((args.output,), study_files(args))
     cycle, catalog = load_inputs(args)
     pds, tr = pair_of(catalog, args.pds, args.transmission)
     hidden = [parse_effect(s) for s in args.effect]

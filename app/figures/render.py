@@ -24,6 +24,7 @@ from matplotlib.figure import Figure, FigureBase  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator  # noqa: E402
 
 from app.figures import style  # noqa: E402
+from app.figures.decimate import drawn  # noqa: E402
 from app.model.errors import KaplaneError  # noqa: E402
 from app.model.files import atomic_write  # noqa: E402
 from app.plots.spec import FigureSpec, Markers, Panel  # noqa: E402
@@ -101,7 +102,7 @@ def draw_panel(ax: Axes, panel: Panel) -> None:
     for poly in panel.polygons:
         ax.fill(poly.x, poly.y, color=style.color(poly.color), alpha=poly.alpha,
                 label=poly.label or None, linewidth=0, zorder=1)
-    for s in panel.series:
+    for s in map(drawn, panel.series):  # thinned for drawing only
         ax.plot(s.x, s.y, color=style.color(s.color), linestyle=style.LINESTYLES[s.style],
                 linewidth=s.width, label=s.label or None, gid=s.key or None, zorder=2)
     for line in panel.lines:

@@ -8,6 +8,7 @@ A cycle file is a CSV with a header row: `t` (s), then per axis `<axis>.omega` (
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import math
 import os
@@ -340,7 +341,7 @@ def _manifest_beside(csv_path: Path) -> Path | None:
     return None
 
 
-MANIFEST_FIELDS = ("name", "description", "source", "period", "data", "units")
+MANIFEST_FIELDS = ("name", "description", "source", "period", "data", "data_sha256", "units")
 
 
 def _load_manifest(path: Path) -> LoadCycle:
@@ -362,6 +363,7 @@ def _load_manifest(path: Path) -> LoadCycle:
             raise KaplaneError(origin, key, "a text", shorten(value))
         texts[key] = "" if value is None else str(value)
     csv_path = path.parent / data
+    _check_digest(origin, doc.get("data_sha256"), csv_path)
     cols, lines = read_csv_table(csv_path)
     units = doc.get("units")
     if units is not None and not isinstance(units, dict):
@@ -385,6 +387,37 @@ def _load_manifest(path: Path) -> LoadCycle:
                        origin=str(csv_path), lines=lines)
 
 
+def _check_digest(origin: str, digest: Any, csv_path: Path) -> None:
+    """Refuse a CSV whose SHA-256 is not the one its manifest was written with: the pair was
+    half-written (a write stopped between the two files) or the CSV was changed since."""
+    if digest is None:
+        return
+    try:
+        actual = hashlib.sha256(csv_path.read_bytes()).hexdigest()
+    except OSError:
+        return  # reading the CSV names the problem
+    if actual != str(digest):
+        raise KaplaneError(origin, "data_sha256", f"the checksum of {csv_path.name} as written "
+                           "with this manifest", "another file (a write stopped between the CSV "
+                           "and its manifest, or the CSV was changed since: write the pair again, "
+                           "or delete data_sha256 to take the CSV as it is)")
+
+
+def cycle_files(path: str | os.PathLike) -> tuple[Path, ...]:
+    """The files a cycle path stands for: a CSV and the manifest beside it, or a manifest and
+    the CSV it names (to keep outputs off a run's inputs)."""
+    path = Path(path)
+    if path.suffix.lower() == ".csv":
+        manifest = _manifest_beside(path) if path.is_file() else None
+        return (path,) if manifest is None else (path, manifest)
+    try:
+        doc = load_yaml(path)
+    except KaplaneError:
+        return (path,)
+    data = doc.get("data") if isinstance(doc, dict) else None
+    return (path, path.parent / data) if isinstance(data, str) and data else (path,)
+
+
 def cycle_columns(cycle: LoadCycle) -> dict[str, np.ndarray]:
     """The cycle as named CSV columns, in the file's order (t, then per axis)."""
     cols: dict[str, np.ndarray] = {"t": cycle.t}
@@ -401,10 +434,16 @@ def cycle_columns(cycle: LoadCycle) -> dict[str, np.ndarray]:
 
 def write_cycle(cycle: LoadCycle, csv_path: str | os.PathLike, header: str = "") -> Path:
     """Write the CSV and a manifest beside it (name, description, source, period if it wraps,
-    meta), both atomically. `header` becomes leading `#` comment lines of the CSV.
-    Returns the manifest's path.
+    meta), each atomically, as a pair: the manifest last, naming the CSV's SHA-256, so a write
+    stopped between the two is found on load. `header` becomes leading `#` comment lines of the
+    CSV. Returns the manifest's path.
     """
     csv_path = Path(csv_path)
+    man_path = csv_path.with_suffix(".yaml")
+    if csv_path.suffix.lower() != ".csv":
+        raise KaplaneError(str(csv_path), None, "a .csv path for the cycle (its manifest is "
+                           "written beside it as .yaml)", csv_path.suffix or "no extension")
+    _check_neighbour(man_path, csv_path.name)
     cols = cycle_columns(cycle)
     out = io.StringIO()
     for line in header.splitlines():
@@ -414,16 +453,31 @@ def write_cycle(cycle: LoadCycle, csv_path: str | os.PathLike, header: str = "")
     matrix = np.column_stack(list(cols.values()))
     for row in matrix:
         writer.writerow([repr(float(v)) for v in row])
-    atomic_write(csv_path, out.getvalue())
+    text = out.getvalue()
+    atomic_write(csv_path, text)
     manifest = {"name": cycle.name, "description": cycle.description, "source": cycle.source,
-                "data": csv_path.name}
+                "data": csv_path.name,
+                "data_sha256": hashlib.sha256(text.encode("utf-8")).hexdigest()}
     span = float(cycle.t[-1] - cycle.t[0])
     if not math.isclose(cycle.period, span, rel_tol=1e-12):
         manifest["period"] = cycle.period
-    manifest.update(cycle.meta)
-    man_path = csv_path.with_suffix(".yaml")
+    manifest.update({k: v for k, v in cycle.meta.items() if k not in MANIFEST_FIELDS})
     atomic_write(man_path, yaml.safe_dump(_plain(manifest), sort_keys=False, allow_unicode=True))
     return man_path
+
+
+def _check_neighbour(man_path: Path, data: str) -> None:
+    """Refuse to replace a YAML file that is not the manifest of `data` (e.g. a catalogue named
+    like the cycle)."""
+    if not man_path.exists():
+        return
+    try:
+        doc = load_yaml(man_path)
+    except KaplaneError:
+        doc = None
+    if not (isinstance(doc, dict) and doc.get("data") == data):
+        raise KaplaneError(str(man_path), None, f"no file, or the manifest of {data}, where the "
+                           "cycle's manifest goes", "another YAML file (choose another -o name)")
 
 
 def _plain(obj: Any) -> Any:

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import itertools
 import os
-import tempfile
+import re
+import stat
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterable
 
 import yaml
 
@@ -83,20 +85,91 @@ def _check_expansion(path: Path, doc: dict | list) -> None:
             stack.extend((c, False) for c in children if isinstance(c, (dict, list)))
 
 
+#: The temporary file of a write in progress: `.<name>.kaplane-tmp-<pid>-<n>` beside the target.
+_TMP = re.compile(r"\.(?P<name>.+)\.kaplane-tmp-(?P<pid>\d+)-\d+")
+_COUNTER = itertools.count()
+
+
+def output_path(path: str | os.PathLike) -> Path:
+    """The file a write to `path` lands in (a symlink's target), checked to be a file path in an
+    existing folder: a directory, a missing folder or a file in the way is a `KaplaneError`."""
+    path = Path(path)
+    target = Path(os.path.realpath(path)) if path.is_symlink() else path
+    if target.is_dir():
+        raise KaplaneError(str(path), None, "a file to write", "a directory")
+    folder = target.parent
+    if not folder.is_dir():
+        found = f"{folder} is a file" if folder.exists() else f"no folder {folder}"
+        raise KaplaneError(str(path), None, "a path in an existing folder", found)
+    return target
+
+
 def atomic_write(path: str | os.PathLike, data: str | bytes) -> None:
     """Write `data` (text as UTF-8, or bytes) to `path` through a temporary file in the same
-    folder and a rename: the file is either the old one or the whole new one."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    folder and a rename: the file is either the old one or the whole new one.
+
+    A symlink is written through to its target; an existing file keeps its mode, a new one gets
+    the umask's. Temporary files of earlier writes whose process is gone are removed first.
+    """
+    target = output_path(path)
+    _remove_stale(target)
     try:
-        with (os.fdopen(fd, "wb") if isinstance(data, bytes)
-              else os.fdopen(fd, "w", encoding="utf-8", newline="")) as fh:
-            fh.write(data)
+        mode = stat.S_IMODE(os.stat(target).st_mode)
+    except FileNotFoundError:
+        mode = None
+    tmp = target.parent / f".{target.name}.kaplane-tmp-{os.getpid()}-{next(_COUNTER)}"
+    raw = data if isinstance(data, bytes) else data.encode("utf-8")
+    try:
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+    except OSError as exc:
+        raise KaplaneError(str(path), None, "a folder kaplane may write in",
+                           exc.strerror or str(exc)) from None
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            if mode is not None:
+                os.fchmod(fh.fileno(), mode)
+            fh.write(raw)
             fh.flush()
             os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        os.replace(tmp, target)
+    except BaseException as exc:
+        tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError):
+            raise KaplaneError(str(path), None, "room and permission to write the file",
+                               exc.strerror or str(exc)) from None
         raise
+
+
+def _remove_stale(target: Path) -> None:
+    """Remove the temporary files of earlier writes to `target` whose process has ended."""
+    prefix = f".{target.name}.kaplane-tmp-"
+    try:
+        names = [n for n in os.listdir(target.parent) if n.startswith(prefix)]
+    except OSError:
+        return
+    for name in names:
+        match = _TMP.fullmatch(name)
+        if match and match["name"] == target.name and not _alive(int(match["pid"])):
+            (target.parent / name).unlink(missing_ok=True)
+
+
+def _alive(pid: int) -> bool:
+    """Whether a process with that id runs (one of another user counts as running)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError, ValueError):
+        return True
+    return True
+
+
+def refuse_inputs(outputs: Iterable[str | os.PathLike], inputs: Iterable[str | os.PathLike],
+                  option: str = "-o") -> None:
+    """Refuse an output path that is one of the run's input files (after symlinks)."""
+    read = {os.path.realpath(p): Path(p) for p in inputs if p is not None}
+    for out in outputs:
+        same = read.get(os.path.realpath(out))
+        if same is not None:
+            raise KaplaneError(option, str(out), "an output path that is not one of the "
+                               "command's inputs", f"the input {same}")
