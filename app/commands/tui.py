@@ -25,12 +25,28 @@ def add_parser(subparsers) -> None:
     p.set_defaults(run=run)
 
 
+def check_named_files(args: argparse.Namespace, reading) -> None:
+    """Load every file named on the command line once, so that a bad one is the one-line error
+    of the other commands (exit 2) before the screen opens, not a dialog on a half-built app."""
+    from app.model.catalog import load_catalog
+    from app.model.cycle import load_cycle
+
+    for path in args.cycle or ():
+        load_cycle(path)
+    if args.catalog:
+        load_catalog(args.catalog)
+    if args.measured:
+        reading.load(args.measured)
+
+
 def run(args: argparse.Namespace) -> int:
     from app.defaults import DEFAULT_CATALOG, default_cycles
-    from app.tui.app import KaplaneApp
 
     cycles, start = (args.cycle, 0) if args.cycle else default_cycles()
     reading = trace_reading(args)  # bad options fail here, before the screen opens
+    check_named_files(args, reading)
+    from app.tui.app import KaplaneApp
+
     KaplaneApp(cycles, args.catalog or DEFAULT_CATALOG, args.efficiency_mode, start,
                args.measured, reading).run()
     return 0

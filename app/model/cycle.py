@@ -154,7 +154,7 @@ def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,
     `lines` holds the file line of every sample, for messages; without it they name the sample.
     """
     t = np.asarray(t, dtype=float)
-    place = _Places(lines)
+    place = SamplePlaces(lines)
     notes: list[str] = []
     warnings: list[str] = []
     if t.ndim != 1 or len(t) < MIN_SAMPLES:
@@ -235,7 +235,7 @@ def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,
                      tuple(notes + warnings), dict(meta or {}), tuple(warnings))
 
 
-class _Places:
+class SamplePlaces:
     """Names sample i in messages: its file line when known, else "sample i"."""
 
     def __init__(self, lines: np.ndarray | None):
@@ -245,7 +245,7 @@ class _Places:
         return f"line {int(self.lines[i])}" if self.lines is not None else f"sample {i + 1}"
 
 
-def _check_finite(origin: str, column: str, arr: np.ndarray, place: _Places) -> None:
+def _check_finite(origin: str, column: str, arr: np.ndarray, place: SamplePlaces) -> None:
     """Refuse NaN, infinite and absurdly large values, naming the first one's line."""
     bad = np.nonzero(~(np.abs(arr) <= MAX_MAGNITUDE))[0]
     if bad.size:
@@ -363,6 +363,9 @@ def _load_manifest(path: Path) -> LoadCycle:
             raise KaplaneError(origin, key, "a text", shorten(value))
         texts[key] = "" if value is None else str(value)
     csv_path = path.parent / data
+    if Path(data).is_absolute() or not csv_path.resolve().is_relative_to(path.parent.resolve()):
+        raise KaplaneError(origin, "data", "the name of a CSV file in the manifest's own folder "
+                           "(or below it)", shorten(data))
     _check_digest(origin, doc.get("data_sha256"), csv_path)
     cols, lines = read_csv_table(csv_path)
     units = doc.get("units")

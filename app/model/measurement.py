@@ -16,7 +16,7 @@ from typing import Mapping
 
 import numpy as np
 
-from app.model.cycle import read_csv_columns
+from app.model.cycle import MAX_MAGNITUDE, SamplePlaces, read_csv_table
 from app.model.errors import KaplaneError, shorten
 from app.model.units import unit_factor
 
@@ -26,6 +26,12 @@ TORQUES = ("tau_m", "current")
 QUANTITY_KINDS = {"t": "time", "omega_m": "speed", "theta_m": "angle", "tau_m": "torque",
                   "current": "current"}
 MIN_SAMPLES = 16
+#: How far a trace's period may land from the cycle's when aligned: a drive clock is off by
+#: parts per million; more than this is a trace of another cycle, or noise.
+PERIOD_TOLERANCE = 0.05
+#: Largest RMS speed mismatch left after alignment, as a share of the model speed's RMS: a trace
+#: of this cycle is far below (noise and tracking error), one of another motion is not.
+SPEED_MISMATCH = 0.5
 
 
 @dataclass(frozen=True)
@@ -66,8 +72,9 @@ class MeasuredTrace:
 
 def build_trace(t: np.ndarray, columns: Mapping[str, np.ndarray], *,
                 kt: float | Mapping[str, float] | None = None, name: str = "trace",
-                origin: str = "<trace>") -> MeasuredTrace:
-    """Validate named columns (`<axis>.<quantity>`, SI) into a `MeasuredTrace`.
+                origin: str = "<trace>", lines: np.ndarray | None = None) -> MeasuredTrace:
+    """Validate named columns (`<axis>.<quantity>`, SI) into a `MeasuredTrace`; `lines` holds the
+    file line of every sample, for messages (without it they name the sample).
 
     `kt` (N·m/A, one value or one per axis) turns `<axis>.current` into torque; a speed derived
     from `theta_m` by central differences is noted.
@@ -75,11 +82,12 @@ def build_trace(t: np.ndarray, columns: Mapping[str, np.ndarray], *,
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size < MIN_SAMPLES:
         raise KaplaneError(origin, "column t", f"at least {MIN_SAMPLES} samples", str(t.size))
-    _finite(origin, "t", t)
+    place = SamplePlaces(lines)
+    _finite(origin, "t", t, place)
     bad = np.nonzero(np.diff(t) <= 0)[0]
     if bad.size:
         i = int(bad[0])
-        raise KaplaneError(origin, f"line {i + 3}, column t",
+        raise KaplaneError(origin, f"{place(i + 1)}, column t",
                            f"time strictly increasing (after t={t[i]:g} s)", f"t={t[i + 1]:g} s")
     by_axis: dict[str, dict[str, np.ndarray]] = {}
     for key, values in columns.items():
@@ -93,7 +101,7 @@ def build_trace(t: np.ndarray, columns: Mapping[str, np.ndarray], *,
         arr = np.asarray(values, dtype=float)
         if arr.shape != t.shape:
             raise KaplaneError(origin, f"column {key}", f"{t.size} values", str(arr.size))
-        _finite(origin, key, arr)
+        _finite(origin, key, arr, place)
         by_axis.setdefault(axis, {})[quantity] = arr
     if not by_axis:
         raise KaplaneError(origin, "header", "a speed and a torque column for at least one axis",
@@ -128,11 +136,14 @@ def build_trace(t: np.ndarray, columns: Mapping[str, np.ndarray], *,
     return MeasuredTrace(name, t, tuple(axes), origin, tuple(notes))
 
 
-def _finite(origin: str, column: str, arr: np.ndarray) -> None:
-    bad = np.nonzero(~np.isfinite(arr))[0]
+def _finite(origin: str, column: str, arr: np.ndarray, place: SamplePlaces) -> None:
+    """Refuse NaN, infinite and absurdly large values (as cycles do), naming the line."""
+    bad = np.nonzero(~(np.abs(arr) <= MAX_MAGNITUDE))[0]
     if bad.size:
-        raise KaplaneError(origin, f"line {int(bad[0]) + 2}, column {column}", "a finite number",
-                           str(arr[bad[0]]))
+        value = float(arr[bad[0]])
+        expected = ("a finite number" if not np.isfinite(value)
+                    else f"a number of magnitude at most {MAX_MAGNITUDE:g} (SI)")
+        raise KaplaneError(origin, f"{place(int(bad[0]))}, column {column}", expected, f"{value:g}")
 
 
 @dataclass(frozen=True)
@@ -155,7 +166,7 @@ def load_trace(path: str | os.PathLike, *, columns: Mapping[str, str] | None = N
     `units` gives the unit of a (renamed) column when it is not SI, e.g. {"x.omega_m": "rpm"}."""
     path = Path(path)
     origin = str(path)
-    raw = read_csv_columns(path)
+    raw, lines = read_csv_table(path)
     cols: dict[str, np.ndarray] = {}
     mapping = dict(columns or {})
     for src in mapping:
@@ -174,7 +185,7 @@ def load_trace(path: str | os.PathLike, *, columns: Mapping[str, str] | None = N
                                "or current", shorten(quantity))
         cols[key] = cols[key] * unit_factor(unit, QUANTITY_KINDS[quantity], origin,
                                             f"unit of {key}")
-    return build_trace(cols["t"], cols, kt=kt, name=path.stem, origin=origin)
+    return build_trace(cols["t"], cols, kt=kt, name=path.stem, origin=origin, lines=lines)
 
 
 @dataclass(frozen=True)
@@ -240,11 +251,19 @@ class Alignment:
 
 def align_trace(t: np.ndarray, measured: Mapping[str, np.ndarray], grid: PeriodicGrid,
                 omega_model: Mapping[str, np.ndarray], alpha_model: Mapping[str, np.ndarray],
-                iterations: int = 8) -> Alignment:
+                iterations: int = 8, origin: str = "measured trace") -> Alignment:
     """Find offset and period by matching measured motor speeds to the model's (per axis, on the
-    cycle rows): a circular cross-correlation of period-folded speeds, then Gauss-Newton."""
+    cycle rows): a circular cross-correlation of period-folded speeds, then Gauss-Newton.
+
+    A trace shorter than one cycle period, or an alignment that lands more than
+    `PERIOD_TOLERANCE` off the cycle's period or a period away from where the correlation put it,
+    or whose speeds then miss the model's by more than `SPEED_MISMATCH`, is refused (`origin`
+    names the trace): nothing could be credibly compared."""
     t = np.asarray(t, dtype=float)
     period = grid.period
+    if t[-1] - t[0] < period * (1 - 1e-9):
+        raise KaplaneError(origin, "column t", f"a recording of at least one cycle period "
+                           f"({period:g} s)", f"{t[-1] - t[0]:g} s")
     names = list(measured)
     scale = {n: max(float(np.max(np.abs(omega_model[n]))), 1e-12) for n in names}
     per_period = t.size / max((t[-1] - t[0]) / period, 1.0)
@@ -265,7 +284,7 @@ def align_trace(t: np.ndarray, measured: Mapping[str, np.ndarray], grid: Periodi
     c0, c1, c2 = corr[j - 1], corr[j], corr[(j + 1) % m]
     den = c0 - 2 * c1 + c2
     frac = 0.5 * (c0 - c2) / den if den < 0 else 0.0
-    offset = float(t[0] + (j + frac) * period / m)
+    offset = start = float(t[0] + (j + frac) * period / m)
     t_period = period
     for _ in range(iterations):
         rows, rhs = [], []
@@ -278,14 +297,29 @@ def align_trace(t: np.ndarray, measured: Mapping[str, np.ndarray], grid: Periodi
                                          a * (t - offset) * period / t_period ** 2)))
             rhs.append(r)
         jac, res = np.vstack(rows), np.concatenate(rhs)
-        step = np.linalg.solve(np.einsum("ij,ik->jk", jac, jac), -np.einsum("ij,i->j", jac, res))
+        try:
+            step = np.linalg.solve(np.einsum("ij,ik->jk", jac, jac),
+                                   -np.einsum("ij,i->j", jac, res))
+        except np.linalg.LinAlgError:  # a speed that never changes pins neither offset nor period
+            break
         offset += float(step[0])
         t_period += float(step[1])
+        if not (abs(offset - start) <= period and abs(t_period / period - 1) <= PERIOD_TOLERANCE):
+            raise KaplaneError(origin, "alignment", "a recording of the cycle: its period within "
+                               f"{PERIOD_TOLERANCE:.0%} of {period:g} s and its start within one "
+                               "period of the speeds' best match",
+                               f"period {t_period:.4g} s, start {offset:.4g} s")
         if abs(step[0]) < 1e-9 * period and abs(step[1]) < 1e-12 * period:
             break
     u = (t - offset) * (period / t_period)
     rms = {n: float(np.sqrt(np.mean((measured[n] - grid.interp(omega_model[n], u)) ** 2)))
            for n in names}
+    for n in names:
+        model_rms = float(np.sqrt(np.mean(grid.interp(omega_model[n], u) ** 2)))
+        if not rms[n] <= SPEED_MISMATCH * model_rms:
+            raise KaplaneError(origin, f"column {n}.omega_m", "a speed that follows the cycle's "
+                               f"once aligned (RMS mismatch at most {SPEED_MISMATCH:.0%} of the "
+                               f"model's {model_rms:.4g} rad/s)", f"{rms[n]:.4g} rad/s")
     return Alignment(offset, t_period, period, rms)
 
 
