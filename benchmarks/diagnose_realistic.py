@@ -41,14 +41,17 @@ from app.model.cycle import AxisCycle  # noqa: E402
 from app.model.measurement import PeriodicGrid  # noqa: E402
 from app.model.catalog import Catalog, load_catalog  # noqa: E402
 from benchmarks.realistic_traces import (OUT_OF_LIBRARY, SIDES, Hidden, Machine,  # noqa: E402
-                                         Recording, bench_catalog, equivalent_amplitude,
-                                         machines, record, side_evidence)
+                                         Recording, bench_catalog, contribution,
+                                         equivalent_amplitude, machines, motor_torque, record,
+                                         side_evidence)
 
 #: The kinds drawn as hidden effects (the out-of-library ones only in their own cases).
 KINDS = ("coulomb", "viscous", "stribeck", "inertia", "payload", "static", "efficiency", "offset",
          "kt", "delay", "cogging")
 #: Effects at least this many σ count for the "exactly right" target.
 STRONG = 3.0
+#: An effect held below this size by a physical limit (LIMITS) is not there to be found.
+NEGLIGIBLE = 0.25
 #: χ² of the side evidence above which the trace can tell the side (5 σ).
 SIDE_TELLS = 25.0
 LONG_SAMPLES = 150_000
@@ -151,7 +154,7 @@ def kinds_for(machine: Machine, axis: str) -> list[str]:
             continue
         if k == "static" and not (vertical and has_load):
             continue
-        if k in ("efficiency", "kt") and not has_load:
+        if k in ("efficiency", "kt", "delay") and not has_load:  # nothing for them to act on
             continue
         out.append(k)
     return out
@@ -234,6 +237,8 @@ def draw_case(index: int, family: str, rng: np.random.Generator, machines_: Mapp
     names = sorted(machines_)
     if family == "long-control":
         name = str(rng.choice([n for n in names if n.startswith("delta")]))
+    elif family == "compensated-joint":
+        name = "joint"
     else:
         name = str(rng.choice(names))
     m = machines_[name]
@@ -247,10 +252,13 @@ def draw_case(index: int, family: str, rng: np.random.Generator, machines_: Mapp
             chosen = [str(k) for k in rng.choice(kinds, size=min(n, len(kinds)), replace=False)]
         elif family == "out-of-library":
             chosen = [str(rng.choice(OUT_OF_LIBRARY))]
+        elif family == "compensated-joint":  # issue 9 item 6: the trace is what the model misses
+            chosen = ["coulomb", "viscous", "offset"]
         else:
             chosen = []
         hidden[axis] = tuple(draw_hidden(rng, m, axis, k, rec.rate) for k in chosen)
-        sizes[axis] = tuple(float(np.exp(rng.uniform(np.log(0.5), np.log(20.0))))
+        low = STRONG if family == "compensated-joint" else 0.5
+        sizes[axis] = tuple(float(np.exp(rng.uniform(np.log(low), np.log(20.0))))
                             for _ in chosen)
     mode = "paper" if rng.random() < 0.1 else "power-flow"
     return Case(index, family, name, rec, hidden, sizes, coarse, mode)
@@ -259,14 +267,16 @@ def draw_case(index: int, family: str, rng: np.random.Generator, machines_: Mapp
 def plan(cases: int, seed: int, machines_: Mapping[str, Machine]) -> list[Case]:
     """`cases` cases: at least 100 controls when there are 200 cases or more (a fifth of them
     150,000-sample delta traces, a fifth 4-8 times denser than the cycle), a tenth out of
-    library, the rest with 1-3 effects per axis."""
+    library, one in twenty a compensated joint with Coulomb, viscous friction and an offset
+    (ratio 1, η = 1, model torque zero), the rest with 1-3 effects per axis."""
     rng = np.random.default_rng(seed)
     controls = max(100, int(0.45 * cases)) if cases >= 200 else int(round(0.45 * cases))
     out_of_library = int(round(0.1 * cases))
+    joints = max(1, int(round(0.05 * cases)))
     families = (["long-control"] * (controls // 5) + ["dense-control"] * (controls // 5)
                 + ["control"] * (controls - 2 * (controls // 5))
-                + ["out-of-library"] * out_of_library
-                + ["effects"] * max(cases - controls - out_of_library, 0))
+                + ["out-of-library"] * out_of_library + ["compensated-joint"] * joints
+                + ["effects"] * max(cases - controls - out_of_library - joints, 0))
     families = [families[k] for k in rng.permutation(len(families))]
     return [draw_case(k, f, rng, machines_) for k, f in enumerate(families)]
 
@@ -294,6 +304,9 @@ class AxisScore:
     #: τ_m interpolated, and with E2 applied at the samples
     floor_sigma: float = 0.0
     floor_e2_sigma: float = 0.0
+    #: On a compensated joint, the RMS over σ a least-squares fit of the true effects' own
+    #: shapes reaches (issue 9 item 6: the diagnosis' error should fall to it)
+    least_squares_sigma: float = 0.0
     #: (truth kind, true value, reported value) of the effects found, on right answers
     parameters: list[tuple[str, float, float]] = field(default_factory=list)
 
@@ -352,25 +365,32 @@ def run_case(case: Case, machines_: Mapping[str, Machine], catalog: Catalog
     ids = tuple(EFFECTS)
     scores = []
     for name, truth in made.axes.items():
-        want = [expected(h.kind, h.side, ids) for h in truth.hidden]
+        present = [(h, g) for h, g in zip(truth.hidden, truth.sizes) if g >= NEGLIGIBLE]
+        want = [expected(h.kind, h.side, ids) for h, _ in present]
         tells = [side_evidence(m, name, made.s, h, made.sigma, case.mode) >= SIDE_TELLS
-                 for h in truth.hidden]
+                 for h, _ in present]
         result = d.axis(name).result
         v = verdict(result)
         category = categorise(want, v)
         parameters = []
-        for h, (eid, _) in zip(truth.hidden, want):
+        for (h, _), (eid, _) in zip(present, want):
             got = reported_parameter(result, eid) if eid in v.selected else None
             if got is not None and category in ("exact", "ambiguous-ok"):
                 parameters.append((h.kind, true_parameter(m, name, made.s, h, got[1], case.mode),
                                    got[0]))
         floors = model_floors(m, cycle, name, made.s, truth.clean, truth.hidden, case.mode)
+        reach = 0.0
+        if case.family == "compensated-joint":
+            measured = made.trace.axis(name).tau_m
+            reach = least_squares_reach(m, name, made.s, measured, truth.hidden, case.mode)
         scores.append(AxisScore(case.index, case.family, case.machine, name,
-                                [f"{h.kind}@{h.side}" for h in truth.hidden],
-                                [round(g, 3) for g in truth.sizes], sorted(v.selected),
+                                [f"{h.kind}@{h.side}" for h, _ in present],
+                                [round(g, 3) for _, g in present], sorted(v.selected),
                                 [sorted(a) for a in v.ambiguous], v.unexplained, category,
                                 v.residual / made.sigma, side_scores(want, tells, v), seconds,
-                                floors[0] / made.sigma, floors[1] / made.sigma, parameters))
+                                floor_sigma=floors[0] / made.sigma,
+                                floor_e2_sigma=floors[1] / made.sigma,
+                                least_squares_sigma=reach / made.sigma, parameters=parameters))
     return scores, d
 
 
@@ -391,6 +411,18 @@ def model_floors(machine: Machine, cycle: Any, axis: str, s: np.ndarray, clean: 
     at_samples = pair_trace(read, machine.pds, machine.transmission, mode=mode).tau_m
     return (float(np.sqrt(np.mean((clean - interpolated) ** 2))),
             float(np.sqrt(np.mean((clean - at_samples) ** 2))))
+
+
+def least_squares_reach(machine: Machine, axis: str, s: np.ndarray, measured: np.ndarray,
+                        hidden: Sequence[Hidden], mode: str) -> float:
+    """The RMS left by a least-squares fit of the hidden effects' true shapes (each effect's own
+    contribution per unit amplitude, at the true cycle times) to measured less nominal torque."""
+    nominal = motor_torque(machine, axis, s, (), mode)
+    shapes = np.column_stack([contribution(machine, axis, s, h.scaled(1.0 / h.amplitude), mode,
+                                           nominal) for h in hidden])
+    z = measured - nominal
+    q, *_ = np.linalg.lstsq(shapes, z, rcond=None)
+    return float(np.sqrt(np.mean((z - shapes @ q) ** 2)))
 
 
 def smoke(seed: int = 7) -> list[tuple[Case, list[AxisScore], Any]]:
@@ -427,6 +459,8 @@ def group_of(s: AxisScore) -> str:
         return "controls"
     if s.family == "out-of-library":
         return "out of library"
+    if s.family == "compensated-joint":
+        return "compensated joint"
     return f"effects >= {STRONG:g} sigma" if min(s.sizes) >= STRONG else f"some < {STRONG:g} sigma"
 
 
@@ -436,7 +470,7 @@ def summary(scores: Sequence[AxisScore]) -> dict[str, Any]:
     for s in scores:
         g = groups.setdefault(group_of(s), {})
         g[s.category] = g.get(s.category, 0) + 1
-    strong = [s for s in scores if s.truth and s.family != "out-of-library"
+    strong = [s for s in scores if s.truth and s.family in ("effects", "compensated-joint")
               and min(s.sizes) >= STRONG]
     right = [s for s in scores if s.category in ("exact", "ambiguous-ok")]
     controls = [s for s in scores if not s.truth]
@@ -472,6 +506,8 @@ def summary(scores: Sequence[AxisScore]) -> dict[str, Any]:
         "false_alarms": [(s.case, s.machine, s.axis, s.reported, s.ambiguous, s.unexplained)
                          for s in alarms],
         "residual_right_max": worst,
+        "joint_excess": [(s.case, round(s.residual_sigma, 3), round(s.least_squares_sigma, 3))
+                         for s in scores if s.family == "compensated-joint"],
         "residual_right_median": float(np.median(residuals)) if residuals else math.nan,
         "seconds_long_max": slowest, "long_cases": len(long_times),
         "seconds_median": float(np.median(case_times)) if case_times else math.nan,
@@ -487,7 +523,8 @@ def print_report(scores: Sequence[AxisScore], result: Mapping[str, Any], cases: 
     print(f"{cases} cases, {len(scores)} axes, {wall:.0f} s")
     head = f"{'axes':<22}{'n':>5}" + "".join(f"{c:>14}" for c in EFFECT_COLUMNS)
     print(head)
-    for name in (f"effects >= {STRONG:g} sigma", f"some < {STRONG:g} sigma", "out of library"):
+    for name in (f"effects >= {STRONG:g} sigma", f"some < {STRONG:g} sigma", "out of library",
+                 "compensated joint"):
         g = result["groups"].get(name, {})
         n = sum(g.values())
         print(f"{name:<22}{n:>5}" + "".join(f"{g.get(c, 0):>14}" for c in EFFECT_COLUMNS))
@@ -514,6 +551,10 @@ def print_report(scores: Sequence[AxisScore], result: Mapping[str, Any], cases: 
         print("relative parameter error on right answers (median / 90th percentile): " + ", ".join(
             f"{k} {100 * e['median']:.1f} / {100 * e['p90']:.1f} % (n={e['n']})"
             for k, e in sorted(result["parameter_errors"].items())))
+    if result["joint_excess"]:
+        print("compensated joint (Coulomb + viscous + offset), final residual vs least squares of "
+              "the true shapes, sigma: " + ", ".join(f"{a:.3f}/{b:.3f}"
+                                                    for _, a, b in result["joint_excess"]))
     r = result
     t = r["targets"]
     yes = {True: "met", False: "NOT met"}
