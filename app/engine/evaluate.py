@@ -231,16 +231,39 @@ def power_figures(stats: CycleStats, trs: TransmissionArrays, u: np.ndarray,
 
 def gearbox_mean_torque(axis: AxisCycle, weights: np.ndarray, trs: TransmissionArrays,
                         mode: EfficiencyMode) -> np.ndarray:
-    """(T,) speed-weighted cubic mean of |τ̃_l|, as gearbox makers rate T2N (E4)."""
+    """(T,) speed-weighted cubic mean of |τ̃_l|, as gearbox makers rate T2N (E4): over each
+    power-flow part, Σ w |c τ + u α|³ = c³ Σ w |τ + (u/c) α|³ (`cubic_sums`)."""
     speed = np.abs(axis.omega) * weights
     if speed.sum() <= 0:
         speed = weights
-    out = np.empty(len(trs.ids))
-    for j in range(len(trs.ids)):
-        coupling = Coupling(trs.ratio[j], trs.j_t[j], trs.eta[j], trs.eta_r[j])
-        tau = np.abs(reduced_load_torque(axis, coupling, mode))
-        out[j] = (np.sum(speed * tau ** 3) / speed.sum()) ** (1.0 / 3.0)
-    return out
+    if mode == "paper":
+        forward = np.ones(axis.tau.shape, dtype=bool)
+    elif mode == "power-flow":
+        forward = axis.tau * axis.omega >= 0  # as efficiency_factor splits the samples
+    else:
+        raise ValueError(f"unknown efficiency mode {mode!r}")
+    u = trs.ratio ** 2 * trs.j_t
+    total = np.zeros(len(trs.ids))
+    for part, c in ((forward, 1.0 / trs.eta), (~forward, trs.eta_r)):
+        if part.any():
+            total += c ** 3 * cubic_sums(axis.tau[part], axis.alpha[part], speed[part], u / c)
+    return (np.maximum(total, 0.0) / speed.sum()) ** (1.0 / 3.0)
+
+
+def cubic_sums(tau: np.ndarray, alpha: np.ndarray, w: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Σ_i w_i |τ_i + s α_i|³ for every s ≥ 0 at once: each term is a cubic in s whose sign
+    flips at its root −τ_i/α_i, so with the roots sorted the sum at s is the signed sum of the
+    cubics' coefficients, less twice that of the terms already past their root."""
+    sign = np.sign(np.where(tau != 0, tau, alpha))  # just above s = 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        root = np.where(tau * alpha < 0, -tau / alpha, np.inf)
+    order = np.argsort(root, kind="stable")
+    coefficients = np.stack((tau ** 3, 3 * tau ** 2 * alpha, 3 * tau * alpha ** 2, alpha ** 3))
+    signed = coefficients[:, order] * (w * sign)[order]
+    before = np.concatenate((np.zeros((4, 1)), np.cumsum(signed, axis=1)), axis=1)
+    past = np.searchsorted(root[order], s, side="right")
+    a0, a1, a2, a3 = before[:, -1:] - 2 * before[:, past]
+    return a0 + s * (a1 + s * (a2 + s * a3))
 
 
 def evaluate_pairs(axis: AxisCycle, weights: np.ndarray, stats: CycleStats, pds: PdsArrays,
