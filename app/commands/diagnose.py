@@ -125,6 +125,22 @@ def _figures(f) -> dict:
     return {"rms": f.rms, "nrms": f.nrms, "peak": f.peak, "r2": f.r2}
 
 
+def _placement(p) -> dict:
+    return {"side": p.side, "fitted_side": p.fitted, "why": p.why}
+
+
+def _structure(s) -> dict:
+    return {"p_phase": s.p_phase, "repeatable": s.repeatable, "p_white": s.p_white,
+            "mse_ratio": s.mse_ratio}
+
+
+def _runner_up(u) -> dict | None:
+    if u is None:
+        return None
+    c = u.comparison
+    return {"effect": u.effect, "share": u.share, "delta": c.delta, "t": c.t, "folds": c.folds}
+
+
 def diagnosis_document(d, measured: str, margins=None) -> dict:
     """The diagnosis as plain JSON data (keys documented in docs/cli.md)."""
     axes = {}
@@ -136,15 +152,20 @@ def diagnosis_document(d, measured: str, margins=None) -> dict:
                         "error_share": p.error_share, "with_speed_sign": p.with_speed_sign}
                        for p in a.phases],
             "noise": r.noise,
-            "structure": {"p_phase": r.structure.p_phase, "p_white": r.structure.p_white,
-                          "mse_ratio": r.structure.mse_ratio},
-            "added": [{"effect": f.effect, "params": _params(f.params)} for f in r.added],
-            "candidates": [{"effect": c.effect, "params": _params(c.params),
+            "structure": _structure(r.structure),
+            "final_structure": _structure(r.final),
+            "added": [{"effect": f.effect, "where": _placement(f.placement),
+                       "params": _params(f.params)} for f in r.added],
+            "candidates": [{"effect": c.effect, "where": _placement(c.placement),
+                            "params": _params(c.params),
                             "evidence": dict(c.evidence, accepted=c.accepted, reason=c.reason),
-                            "error_after": c.error_after, "heldout_after": c.heldout_after}
+                            "error_after": c.error_after, "heldout_after": c.heldout_after,
+                            "runner_up": _runner_up(c.runner_up)}
                            for c in r.candidates],
             "selected": list(r.selected),
-            "ambiguous": [{"effects": list(g.effects), "separating_motion": g.separating_motion}
+            "sides": r.sides,
+            "ambiguous": [{"effects": list(g.effects), "evidence": g.evidence, "exact": g.exact,
+                           "kept": g.kept, "separating_motion": g.separating_motion}
                           for g in r.ambiguous],
             "unexplained": r.unexplained,
             "where": r.where,

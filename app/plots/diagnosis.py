@@ -15,6 +15,7 @@ import numpy as np
 
 from app.diagnose.fitting import ParamValue
 from app.diagnose.identify import AxisResult, Candidate
+from app.diagnose.selection import Placement
 from app.diagnose.residuals import NOISE_MARGIN, ErrorFigures, PhaseRow
 from app.diagnose.study import AxisDiagnosis, Diagnosis, placed
 from app.plots.labels import TIME_LABEL, axis_color
@@ -79,6 +80,12 @@ def candidate_mark(c: Candidate, r: AxisResult) -> str:
 def side_text(c: Candidate) -> str:
     """`load side`, `motor side` or `either side` for an effect that may act on both."""
     return f"{c.placement.side} side" if c.placement.why else ""
+
+
+def effect_name(effect: str, placement: Placement) -> str:
+    """The name to add an effect by: `kind@side` where the data decided the side, else `kind`."""
+    return f"{effect}@{placement.side}" if placement.why and placement.side != "either" \
+        else effect
 
 
 def verdict_lines(r: AxisResult) -> list[str]:

@@ -90,23 +90,23 @@ def test_key_opens_a_trace_for_the_row_and_adding_coulomb_brings_the_error_to_th
         bare = direct(study, trace, pair=pair).axis("x")
         assert bare.result.candidates[0].effect == "coulomb"
         assert bare.result.selected[0] == "coulomb"
-        assert row_keys(app)[0] == "candidate:coulomb"
+        assert row_keys(app)[0] == "candidate:coulomb@motor"
         assert f"RMS model {bare.model_figures.rms:.4g} N*m" in status(app)
         assert "add: coulomb" in status(app)
 
         await pilot.press("a")
-        await settle(app, pilot, lambda: added_on(app) == ("coulomb",))
-        fixed = direct(study, trace, {"x": ["coulomb"]}, pair).axis("x").result
+        await settle(app, pilot, lambda: added_on(app) == ("coulomb@motor",))
+        fixed = direct(study, trace, {"x": ["coulomb@motor"]}, pair).axis("x").result
         rms = fixed.figures.rms
         assert rms < 1.1 * fixed.noise and rms < 0.2 * bare.model_figures.rms
         assert f"RMS model {bare.model_figures.rms:.4g} → {rms:.4g} with coulomb N*m" in status(app)
         assert f"with coulomb     RMS {rms:.4g} N*m" in summary(app)
-        assert row_keys(app)[0] == "added:coulomb"
+        assert row_keys(app)[0] == "added:coulomb@motor"
         assert fixed.added[0].params["F_c"].value == pytest.approx(F_C, rel=0.05)
         # the margins of the pair, re-sized with the corrected cycle
         cycle, catalog = load_cycle(cycle_path), load_catalog(catalog_path)
         pds, tr = pair_of(catalog, *pair)
-        d = direct(study, trace, {"x": ["coulomb"]}, pair)
+        d = direct(study, trace, {"x": ["coulomb@motor"]}, pair)
         change = margin_change(cycle, corrected_cycle(cycle, tr, pds, d), catalog, *pair)["x"]
         lines = margin_lines("x", fixed, change)
         assert lines and all(line in summary(app) for line in lines)
@@ -115,7 +115,7 @@ def test_key_opens_a_trace_for_the_row_and_adding_coulomb_brings_the_error_to_th
         await pilot.press("s")
         assert await until(pilot, lambda: study_path(cycle_path).exists())
         doc = load_study(study_path(cycle_path))
-        assert added_ids(doc) == {"x": ("coulomb",), "z": ()}
+        assert added_ids(doc) == {"x": ("coulomb@motor",), "z": ()}
         assert (doc["pds"], doc["transmission"]) == pair
         assert doc["measured"] == "trace.csv" and doc["cycle"] == cycle_path.name
 
@@ -124,7 +124,7 @@ def test_key_opens_a_trace_for_the_row_and_adding_coulomb_brings_the_error_to_th
         assert screen.view.inputs.added == {"x": ()}
         assert "with coulomb" not in status(app)
         assert f"RMS model {bare.model_figures.rms:.4g} N*m" in status(app)
-        assert row_keys(app)[0] == "candidate:coulomb"
+        assert row_keys(app)[0] == "candidate:coulomb@motor"
 
         await pilot.press("2")
         await settle(app, pilot, lambda: status(app).startswith("z: "))
@@ -135,7 +135,7 @@ def test_key_opens_a_trace_for_the_row_and_adding_coulomb_brings_the_error_to_th
         assert await until(pilot, lambda: not isinstance(app.screen, DiagnoseScreen))
         app.push_screen(DiagnoseScreen(trace, pair))
         await settle(app, pilot, lambda: added_on(app) is not None)
-        assert app.screen.view.inputs.added == {"x": ("coulomb",), "z": ()}
+        assert app.screen.view.inputs.added == {"x": ("coulomb@motor",), "z": ()}
         await pilot.press("1")
         await settle(app, pilot, lambda: status(app).startswith("x: "))
         assert f"→ {rms:.4g} with coulomb N*m" in status(app)
@@ -163,7 +163,7 @@ def test_bad_traces_show_the_dialog_and_keep_the_diagnosis(study, tmp_path):
         screen.load(good)
         await settle(app, pilot, lambda: screen.view is not None)
         view = screen.view
-        assert row_keys(app)[0] == "candidate:coulomb"
+        assert row_keys(app)[0] == "candidate:coulomb@motor"
         table = screen.query_one("#diag-candidates")
         for key, row in (("j", 1), ("j", 2), ("k", 1), ("k", 0)):
             await pilot.press(key)
@@ -177,8 +177,8 @@ def test_bad_traces_show_the_dialog_and_keep_the_diagnosis(study, tmp_path):
             assert screen.view is view
             assert screen.trace_path == good and "trace.csv" in status(app)
         await pilot.press("a")
-        await settle(app, pilot, lambda: added_on(app) == ("coulomb",))
-        assert screen.view.inputs.added == {"x": ("coulomb",)}
+        await settle(app, pilot, lambda: added_on(app) == ("coulomb@motor",))
+        assert screen.view.inputs.added == {"x": ("coulomb@motor",)}
         await pilot.press("escape")
         assert await until(pilot, lambda: not isinstance(app.screen, DiagnoseScreen))
     drive(study, scenario, (120, 40))
@@ -193,7 +193,7 @@ def test_diagnose_snapshot(study, tmp_path, size):
         app.push_screen(DiagnoseScreen(trace, PAIR))
         await settle(app, pilot, lambda: added_on(app) == ())
         await pilot.press("a")
-        await settle(app, pilot, lambda: added_on(app) == ("coulomb",))
+        await settle(app, pilot, lambda: added_on(app) == ("coulomb@motor",))
         app.clear_notifications()
         await pilot.pause()
         out["text"] = screen_text(app)

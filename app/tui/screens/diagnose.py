@@ -74,23 +74,27 @@ def run_diagnosis(inputs: DiagnosisInputs) -> DiagnosisView:
     return DiagnosisView(inputs, d, None if resized is None else resized[1])
 
 
-def candidate_rows(r: AxisResult) -> list[tuple[str, tuple[str, ...]]]:
+def candidate_rows(r: AxisResult,
+                   added: tuple[str, ...] = ()) -> list[tuple[str, tuple[str, ...]]]:
     """(row key, cells) of the candidates table: the added effects first (`✚`, with the RMS of
     their ladder step), then the ranked candidates (`+` recommended, `≈` ambiguous, `ok`
-    acceptable, `·` refused, with the reason)."""
-    from app.plots.diagnosis import candidate_mark, param_text
+    acceptable, `·` refused, with the reason); an effect's side where the data decided it. A row
+    key names the effect as it is added (`coulomb@load`), `added` the names added."""
+    from app.plots.diagnosis import candidate_mark, effect_name, gain_text, param_text
 
     rows = []
     for k, f in enumerate(r.added):
-        rows.append((f"added:{f.effect}", ("✚", f.effect, f"{r.ladder[k + 1].rms:.4g}", "",
-                                           param_text(f.params), "in the model")))
-    ambiguous = {e for g in r.ambiguous for e in g.effects}
+        name = added[k] if k < len(added) else f.effect
+        rows.append((f"added:{name}", ("✚", effect_name(f.effect, f.placement),
+                                       f"{r.ladder[k + 1].rms:.4g}", "", param_text(f.params),
+                                       "in the model")))
     for c in r.candidates:
-        mark = "≈" if c.effect in ambiguous else (candidate_mark(c, r) or "·")
+        mark = candidate_mark(c, r) or "·"
         note = {"+": "recommended", "≈": "ambiguous", "ok": "acceptable"}.get(mark, c.reason)
-        rows.append((f"candidate:{c.effect}", (mark, c.effect, f"{c.error_after:.4g}",
-                                               f"{c.evidence['heldout_gain']:.3g}",
-                                               param_text(c.params), note)))
+        name = effect_name(c.effect, c.placement)
+        rows.append((f"candidate:{name}", (mark, name, f"{c.error_after:.4g}",
+                                           gain_text(c.evidence["heldout_gain"]),
+                                           param_text(c.params), note)))
     return rows
 
 
@@ -314,7 +318,7 @@ class DiagnoseScreen(StudyScreen):
         text.update("\n".join(summary_lines(v, axis)))
         keep = table.cursor_row
         table.clear()
-        for key, cells in candidate_rows(r):
+        for key, cells in candidate_rows(r, tuple(v.inputs.added.get(axis, ()))):
             table.add_row(*cells, key=key)
         if table.row_count:
             table.move_cursor(row=min(keep, table.row_count - 1))
