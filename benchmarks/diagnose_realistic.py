@@ -196,8 +196,10 @@ def draw_hidden(rng: np.random.Generator, machine: Machine, axis: str, kind: str
     elif kind == "bump":
         theta = machine.axes[axis].state(machine.cycle.t).theta
         lo, hi = float(np.min(theta)), float(np.max(theta))
+        turn = float(theta[-1] - theta[0])  # an indexing table: a bump at every station
+        turn = turn if abs(turn) > 1e-6 * (hi - lo) else 0.0
         p = {"F_b": 1.0, "theta_0": float(rng.uniform(lo + 0.2 * (hi - lo), hi - 0.2 * (hi - lo))),
-             "width": 0.04 * (hi - lo), "eps": 0.01 * omega_l}
+             "width": 0.04 * (hi - lo), "eps": 0.01 * omega_l, "repeat": abs(turn)}
     elif kind == "backlash":
         p = {"gap": 0.02}
     else:

@@ -71,11 +71,9 @@ class SplineAxis:
 
     def __init__(self, cycle: LoadCycle, axis: AxisCycle):
         t = cycle.t - cycle.t[0]
-        if cycle.period - t[-1] > 1e-12 * cycle.period:  # wrapping cycle: close it
+        wraps = cycle.period - t[-1] > 1e-12 * cycle.period
+        if wraps:  # close it: the first row again one period later
             t = np.append(t, cycle.period)
-            close = lambda v: np.append(v, v[0])  # noqa: E731
-        else:
-            close = lambda v: np.append(v[:-1], v[0])  # noqa: E731
         self.period = cycle.period
         zero = np.zeros_like(axis.tau)
         columns = {"omega": axis.omega, "alpha": axis.alpha, "tau": axis.tau,
@@ -83,8 +81,9 @@ class SplineAxis:
         payload = axis.extras.get("dtau_dpayload")
         if payload is not None:
             columns["dtau_dpayload"] = payload
-        self.splines = {k: CubicSpline(t, close(np.asarray(v, float)), bc_type="periodic")
-                        for k, v in columns.items()}
+        opened = {k: np.asarray(v, float)[: t.size - 1] for k, v in columns.items()}
+        self.splines = {k: CubicSpline(t, np.append(v, v[0]), bc_type="periodic")
+                        for k, v in opened.items()}
         self.angle = self.splines["omega"].antiderivative()
         self.turn = float(self.angle(self.period) - self.angle(0.0))
 
@@ -236,8 +235,11 @@ def load_torque(load: LoadState, hidden: Sequence[Hidden]) -> np.ndarray:
             tau += p["scale"] * load.tau_static
         elif h.kind == "offset":  # an unbalanced weight, a spring, a compensation error
             tau += p["tau_0"]
-        elif h.kind == "bump":
-            where = np.exp(-((load.theta - p["theta_0"]) / p["width"]) ** 2)
+        elif h.kind == "bump":  # at one place of the travel, or once per `repeat` rad
+            d = load.theta - p["theta_0"]
+            if p.get("repeat", 0.0):
+                d = np.mod(d + 0.5 * p["repeat"], p["repeat"]) - 0.5 * p["repeat"]
+            where = np.exp(-(d / p["width"]) ** 2)
             tau += p["F_b"] * where * smooth_sign(load.omega, p["eps"], "tanh")
     return tau
 
@@ -443,16 +445,22 @@ def other_side(h: Hidden, ratio: float) -> Hidden:
     return Hidden(h.kind, "motor" if load_to_motor else "load", p)
 
 
+def other_side_fit(machine: Machine, axis: str, s: np.ndarray, h: Hidden, mode: str
+                   ) -> tuple[np.ndarray, np.ndarray, float]:
+    """The effect's contribution, that of the same effect with unit amplitude on the other side
+    of the transmission, and the scale of the latter that reproduces the former best."""
+    nominal = motor_torque(machine, axis, s, (), mode)
+    here = contribution(machine, axis, s, h, mode, nominal)
+    unit = other_side(h, machine.transmission.ratio)
+    there = contribution(machine, axis, s, unit.scaled(1.0 / unit.amplitude), mode, nominal)
+    return here, there, float(here @ there) / max(float(there @ there), 1e-300)
+
+
 def equivalent_amplitude(machine: Machine, axis: str, s: np.ndarray, h: Hidden,
                          mode: str = "power-flow") -> float:
     """The amplitude of the same effect on the other side of the transmission that reproduces
     this one best (least squares over the samples): what a fit placed there should find."""
-    nominal = motor_torque(machine, axis, s, (), mode)
-    here = contribution(machine, axis, s, h, mode, nominal)
-    unit = other_side(h, machine.transmission.ratio)
-    unit = unit.scaled(1.0 / unit.amplitude)
-    there = contribution(machine, axis, s, unit, mode, nominal)
-    return float(here @ there) / max(float(there @ there), 1e-300)
+    return other_side_fit(machine, axis, s, h, mode)[2]
 
 
 def side_evidence(machine: Machine, axis: str, s: np.ndarray, h: Hidden, sigma: float,
@@ -462,10 +470,7 @@ def side_evidence(machine: Machine, axis: str, s: np.ndarray, h: Hidden, sigma: 
     never brakes or η = η_r = 1; meaningless (0) for kinds with one side."""
     if len(SIDES[h.kind]) < 2:
         return 0.0
-    nominal = motor_torque(machine, axis, s, (), mode)
-    here = contribution(machine, axis, s, h, mode, nominal)
-    there = contribution(machine, axis, s, other_side(h, machine.transmission.ratio), mode, nominal)
-    scale = float(here @ there) / max(float(there @ there), 1e-300)
+    here, there, scale = other_side_fit(machine, axis, s, h, mode)
     return float(np.sum((here - scale * there) ** 2)) / sigma ** 2
 
 
