@@ -438,9 +438,10 @@ class KaplaneApp(App):
         try:
             from app.model.files import atomic_write
 
+            path.parent.mkdir(parents=True, exist_ok=True)
             atomic_write(path, text + "\n")
             where = f" (also in {path})"
-        except OSError:
+        except (OSError, KaplaneError):
             where = ""
         shown = text if len(text) <= 40 and "\n" not in text else f"{len(text.splitlines())} lines"
         self.notify(f"Copied {what}: {shown}{where}", timeout=3)

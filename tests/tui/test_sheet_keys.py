@@ -236,3 +236,17 @@ def test_delete_asks_and_keeps_the_cursor_in_place(study):
         assert await until(pilot, lambda: len(sheet.rows_model) == 4)
         assert sheet.current_row.key == "PDS4"  # the row after the deleted one, not row 1
     drive(study, scenario)
+
+
+def test_without_colour_a_failing_cell_is_reversed_not_dimmed(study):
+    async def scenario(app, pilot):
+        sheet = app.screen.query_one(Sheet)
+        row = next(r for r in sheet.rows_model if r.key == "PDS1")
+        column = sheet.columns_spec[column_index(sheet, "x.worst")]
+        assert row.cells["x.worst"].kind == "fail"
+        app.no_color = True
+        style = sheet._cell(row.cells["x.worst"], column).style
+        assert "reverse" in str(style) and "rgb" not in str(style)
+        app.no_color = False
+        assert "rgb(255,95,95)" in str(sheet._cell(row.cells["x.worst"], column).style)
+    drive(study, scenario)

@@ -44,7 +44,7 @@ def test_title_follows_the_sub_title_while_screens_are_switched():
 
 
 def test_a_long_title_loses_its_middle_not_its_ends():
-    from app.tui.widgets.titlebar import elide_middle
+    from app.tui.elide import elide_middle
 
     line = "kaplane — delta-payload-4kg 3/3 · paper · axis1 · real · power-flow"
     for width in (20, 21, 59, 60):

@@ -13,7 +13,7 @@ DOT_BITS = np.array([[0x01, 0x08], [0x02, 0x10], [0x04, 0x20], [0x40, 0x80]], dt
 BRAILLE_BASE = 0x2800
 
 #: On/off pixel pattern along a line's arc length, per line style (meaning without colour).
-DASH_PATTERNS = {"solid": (1, 0), "dashed": (4, 4), "dotted": (1, 3)}
+DASH_PATTERNS = {"solid": (1, 0), "dashed": (4, 4), "dotted": (1, 3), "short-dashed": (2, 2)}
 
 
 class BrailleCanvas:

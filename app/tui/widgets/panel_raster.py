@@ -2,8 +2,11 @@
 
 Pure numpy (no Textual), so tests can read which cells a series or marker lit. Log axes are
 drawn by taking log10 here and placing decade ticks by hand. Meaning never rests on colour
-alone: series carry dash patterns (and numbered tags when two share a pattern), markers carry
-distinct glyphs, the highlighted point is a ringed glyph drawn in reverse video.
+alone: series carry dash patterns (and numbered tags when two share a pattern), reference lines
+a pattern no series has, markers distinct glyphs, the highlighted point is a ringed glyph drawn
+in reverse video. Text never overwrites text: a label goes where it has a blank cell on either
+side, or is left out (points before labels, the ringed point's label first); the title keeps
+the y label whole and the x label takes the tick row's right end before the tick labels.
 """
 
 from __future__ import annotations
@@ -14,11 +17,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.plots.spec import Panel, Series
-from app.tui.widgets.braille import BrailleCanvas
+from app.tui.elide import elide_middle as elide
+from app.tui.widgets.braille import DASH_PATTERNS, BrailleCanvas
 
 #: Terminal glyph of each spec marker; distinct shapes so that monochrome terminals still tell them apart.
 MARKER_GLYPHS = {"o": "●", "s": "■", "^": "▲", "v": "▼", "x": "×", "+": "+", "D": "◆", "*": "*"}
 HIGHLIGHT_GLYPH = "◉"
+#: Data rows a panel keeps at least: a legend that would leave fewer collapses to its hint.
+MIN_PLOT_ROWS = 6
 
 
 @dataclass(frozen=True)
@@ -60,6 +66,8 @@ class PanelRaster:
     yscale: str
     owners: dict[str, set[tuple[int, int]]] = field(default_factory=dict)
     marker_cells: dict[str, tuple[int, int]] = field(default_factory=dict)
+    #: (row, col, text) of every label and tag placed in the data area, in placing order.
+    placed: list[tuple[int, int, str]] = field(default_factory=list)
 
     def lines(self) -> list[str]:
         return ["".join(row) for row in self.chars]
@@ -210,6 +218,43 @@ def legend_height(panel: Panel, width: int) -> int:
     return len(_pack_legend(_legend_entries(panel), width))
 
 
+def legend_fits(legend_rows: int, height: int) -> bool:
+    """Whether a legend of this many lines leaves the panel `MIN_PLOT_ROWS` data rows."""
+    return height - 3 - legend_rows >= MIN_PLOT_ROWS
+
+
+def line_styles(panel: Panel) -> list[str]:
+    """The pattern each reference line is drawn with: a labelled line keeps its own unless a
+    series or an earlier line has it, then takes the first pattern none has (so the legend tells
+    them apart without colour); an unlabelled line (the −ω of a ±ω pair) follows the labelled
+    line of its style and colour."""
+    taken = {s.style for s in panel.series}
+    chosen: dict[tuple[str, str], str] = {}
+    out = []
+    for line in panel.lines:
+        style = chosen.get((line.style, line.color), line.style)
+        if line.label:
+            if style in taken:
+                style = next((p for p in DASH_PATTERNS if p not in taken), style)
+            chosen[(line.style, line.color)] = style
+            taken.add(style)
+        out.append(style)
+    return out
+
+
+def title_line(panel: Panel, width: int) -> str:
+    """The panel title and "↑ y label" in `width` characters: the y label (the quantity and its
+    unit) whole when it fits, the title shortened in its middle to leave it room."""
+    if not panel.ylabel:
+        return elide(panel.title, width)
+    axis = f"↑ {panel.ylabel}"
+    for gap in ("   ", " "):
+        if len(panel.title) + len(gap) + len(axis) <= width:
+            return panel.title + gap + axis
+    room = width - len(axis) - 1
+    return (elide(panel.title, room) + " " + axis) if room >= 4 else elide(axis, width)
+
+
 def draw_panel(panel: Panel, width: int, height: int, zoom: Zoom = Zoom(),
                highlight: str | None = None, legend: bool | str | None = True,
                legend_rows: int = 0) -> PanelRaster:
@@ -221,10 +266,12 @@ def draw_panel(panel: Panel, width: int, height: int, zoom: Zoom = Zoom(),
     view = zoom.apply(default_view(panel))
     entries = _legend_entries(panel) if legend not in (False, "hint") else []
     legend_lines = _pack_legend(entries, width)
-    if legend == "hint" or (legend is None and len(legend_lines) > height // 4):
+    if legend == "hint" or (legend is None and len(legend_lines) > height // 4) or \
+            (len(legend_lines) > 1 and not legend_fits(max(len(legend_lines), legend_rows), height)):
         legend_lines = [LEGEND_HINT]
+        legend_rows = min(legend_rows, 1)
     legend_lines += [[("", None)]] * max(legend_rows - len(legend_lines), 0)
-    title = panel.title + (f"   ↑ {panel.ylabel}" if panel.ylabel else "")
+    title = title_line(panel, width)
     ylabels_probe = ticks(view.y0, view.y1, panel.yscale, 6)
     margin = min(max((len(t) for _, t in ylabels_probe), default=1) + 1, max(width // 4, 3))
     rows = max(height - 3 - len(legend_lines), 2)
@@ -235,7 +282,7 @@ def draw_panel(panel: Panel, width: int, height: int, zoom: Zoom = Zoom(),
     r0, c0 = 1, margin
     raster = PanelRaster(chars, colors, emphasis, (r0, c0, rows, cols), view, panel.xscale,
                          panel.yscale)
-    _put(raster, 0, 0, title[:width], None)
+    _put(raster, 0, 0, title, None)
 
     canvas = BrailleCanvas(cols, rows)
     frame = (view, panel.xscale, panel.yscale, rows, cols)
@@ -244,7 +291,7 @@ def draw_panel(panel: Panel, width: int, height: int, zoom: Zoom = Zoom(),
         px, py = _to_pixels(frame, poly.x, poly.y)
         canvas.fill_polygon(px, py, len(layers))
         layers.append((poly.label or "region", poly.color))
-    for line in panel.lines:
+    for line, style in zip(panel.lines, line_styles(panel)):
         if line.axis == "y":
             _, py = _to_pixels(frame, np.array([1.0]), np.array([line.value]))
             px = np.array([0.0, 2 * cols - 1])
@@ -252,7 +299,7 @@ def draw_panel(panel: Panel, width: int, height: int, zoom: Zoom = Zoom(),
         else:
             px, _ = _to_pixels(frame, np.array([line.value]), np.array([1.0]))
             px, py = np.repeat(px, 2), np.array([0.0, 4 * rows - 1])
-        canvas.polyline(px, py, len(layers), line.style)
+        canvas.polyline(px, py, len(layers), style)
         layers.append((line.label or f"{line.axis}={line.value:g}", line.color))
     for s in panel.series:
         px, py = _to_pixels(frame, s.x, s.y)
@@ -288,13 +335,31 @@ def _put(r: PanelRaster, row: int, col: int, text: str, color: str | None,
             r.emphasis[row, c] = emphasis
 
 
-def _free(r: PanelRaster, row: int, col: int, n: int) -> bool:
-    """Whether `n` cells from (row, col) lie in the data area and hold no text or marker yet."""
+def _place(r: PanelRaster, row: int, col: int, text: str, color: str | None,
+           emphasis: bool = False) -> None:
+    """Put a label or tag (in cells `_free` found) and note where."""
+    _put(r, row, col, text, color, emphasis)
+    r.placed.append((row, col, text))
+
+
+def _blank(r: PanelRaster, row: int, col: int) -> bool:
+    """Whether a cell holds no text or marker (a braille dot pattern, a space, or no cell)."""
+    if not (0 <= row < r.chars.shape[0] and 0 <= col < r.chars.shape[1]):
+        return True
+    ch = r.chars[row, col]
+    return ch == " " or 0x2800 <= ord(ch[0]) <= 0x28FF
+
+
+def _free(r: PanelRaster, row: int, col: int, n: int, beside: int | None = None) -> bool:
+    """Whether `n` cells from (row, col) lie in the data area, hold no text or marker yet, and
+    have a blank cell on either side (so the text reads as a word of its own), except the
+    column `beside`: the point the text labels."""
     r0, c0, rows, cols = r.plot_box
     if not (r0 <= row < r0 + rows and c0 <= col and col + n <= c0 + cols):
         return False
-    return all(ord(r.chars[row, c][0]) >= 0x2800 and ord(r.chars[row, c][0]) <= 0x28FF
-               or r.chars[row, c] == " " for c in range(col, col + n))
+    return (all(_blank(r, row, c) for c in range(col, col + n))
+            and all(_blank(r, row, c) or c == beside and not r.chars[row, c].isalnum()
+                    for c in (col - 1, col + n)))
 
 
 def _draw_tags(r: PanelRaster, series: tuple[Series, ...], frame) -> None:
@@ -316,8 +381,8 @@ def _draw_tags(r: PanelRaster, series: tuple[Series, ...], frame) -> None:
         row, col = r.plot_box[0] + int(py[j]) // 4, r.plot_box[1] + int(px[j]) // 2
         tag = str(i + 1)
         for dr, dc in ((-1, 0), (1, 0), (0, 1), (0, -1), (-1, 1), (1, -1)):
-            if _free(r, row + dr, col + dc, len(tag)):
-                _put(r, row + dr, col + dc, tag, s.color)
+            if _free(r, row + dr, col + dc, len(tag), beside=col if dr == 0 else None):
+                _place(r, row + dr, col + dc, tag, s.color)
                 break
 
 
@@ -334,7 +399,7 @@ def _draw_ref_labels(r: PanelRaster, panel: Panel, frame) -> None:
             text = line.label[:cols]
             col = c0 + cols - len(text)
             if _free(r, row, col, len(text)):
-                _put(r, row, col, text, line.color)
+                _place(r, row, col, text, line.color)
         else:
             px, _ = _to_pixels(frame, np.array([line.value]), np.array([1.0]))
             if not np.isfinite(px[0]):
@@ -342,7 +407,7 @@ def _draw_ref_labels(r: PanelRaster, panel: Panel, frame) -> None:
             col = c0 + int(np.rint(px[0])) // 2 + 1
             text = line.label[: max(cols - (col - c0), 0)]
             if text and _free(r, r0, col, len(text)):
-                _put(r, r0, col, text, line.color)
+                _place(r, r0, col, text, line.color)
 
 
 def _draw_markers(r: PanelRaster, panel: Panel, frame, highlight: str | None) -> None:
@@ -350,7 +415,7 @@ def _draw_markers(r: PanelRaster, panel: Panel, frame, highlight: str | None) ->
     label never hides a point."""
     r0, c0, rows, cols = r.plot_box
     rings: list[tuple[tuple[int, int], str, str]] = []
-    labels: list[tuple[tuple[int, int], str, str]] = []
+    labels: list[tuple[tuple[int, int], str, str, str]] = []
     for m in panel.markers:
         px, py = _to_pixels(frame, m.x, m.y)
         glyph = MARKER_GLYPHS.get(m.marker, "●")
@@ -376,7 +441,7 @@ def _draw_markers(r: PanelRaster, panel: Panel, frame, highlight: str | None) ->
             else:
                 plain[k] = True
                 if text:
-                    labels.append((cell, text, m.color))
+                    labels.append((cell, text, m.color, glyph))
         put = (r0 + row[plain], c0 + col[plain])
         r.chars[put], r.colors[put], r.emphasis[put] = glyph, m.color, False
     for cell, color, text in rings:
@@ -384,16 +449,17 @@ def _draw_markers(r: PanelRaster, panel: Panel, frame, highlight: str | None) ->
     for cell, color, text in rings:
         if text:
             _label(r, cell, text, color, emphasis=True)
-    for cell, text, color in labels:
-        _label(r, cell, text, color)
+    for cell, text, color, glyph in labels:
+        if r.chars[cell] in (glyph, HIGHLIGHT_GLYPH):  # drawn over by another: no label
+            _label(r, cell, text, color)
 
 
 def _label(r: PanelRaster, cell: tuple[int, int], text: str, color: str,
            emphasis: bool = False) -> None:
     row, col = cell
     for start in (col + 1, col - len(text)):
-        if _free(r, row, start, len(text)):
-            _put(r, row, start, text, color, emphasis)
+        if _free(r, row, start, len(text), beside=col):
+            _place(r, row, start, text, color, emphasis)
             return
 
 
@@ -414,7 +480,14 @@ def _draw_axes(r: PanelRaster, panel: Panel, margin: int, rows: int, cols: int) 
             _put(r, row, c0 - 1 - len(label), label, None)
     last_end = -1
     label_row = axis_row + 1
-    xl = panel.xlabel
+    width = r.chars.shape[1]
+    # the x label first, at the right end; the tick labels take the room left of it
+    limit = width
+    if panel.xlabel:
+        text = elide(f"→ {panel.xlabel}", width)
+        limit = width - len(text)
+        _put(r, label_row, limit, text, None)
+        limit -= 1
     x_ticks = ([(float(transform(np.array([x]), panel.xscale)[0]), text)
                 for x, text in panel.xticks] if panel.xticks
                else ticks(view.x0, view.x1, panel.xscale, max(cols // 8, 2)))
@@ -425,14 +498,9 @@ def _draw_axes(r: PanelRaster, panel: Panel, margin: int, rows: int, cols: int) 
             continue
         _put(r, axis_row, col, "┬", "grey")
         start = max(col - len(text) // 2, 0)
-        if start > last_end and start + len(text) <= r.chars.shape[1]:
+        if start > last_end and start + len(text) <= limit:
             _put(r, label_row, start, text, None)
             last_end = start + len(text)
-    if xl:
-        text = f"→ {xl}"
-        start = r.chars.shape[1] - len(text)
-        if start > last_end:
-            _put(r, label_row, start, text, None)
 
 
 def _legend_entries(panel: Panel) -> list[tuple[str, str, str]]:
@@ -449,9 +517,9 @@ def _legend_entries(panel: Panel) -> list[tuple[str, str, str]]:
     for p in panel.polygons:
         if p.label:
             out.append((polygon_sample(), p.label, p.color))
-    for line in panel.lines:
+    for line, style in zip(panel.lines, line_styles(panel)):
         if line.label:
-            out.append((series_sample(line.style), line.label, line.color))
+            out.append((series_sample(style), line.label, line.color))
     return out
 
 

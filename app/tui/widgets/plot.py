@@ -19,7 +19,8 @@ from textual.strip import Strip
 from textual.widget import Widget
 
 from app.plots.spec import FigureSpec
-from app.tui.widgets.panel_raster import PanelRaster, Zoom, draw_panel, legend_height
+from app.tui.widgets.panel_raster import (PanelRaster, Zoom, draw_panel, legend_fits,
+                                          legend_height)
 
 #: RGB of each spec colour name, for a dark background ("black" is the foreground ink).
 PALETTE: dict[str, tuple[int, int, int]] = {
@@ -123,8 +124,11 @@ class PlotView(Widget, can_focus=True):
         # one legend decision and height for all panels, so their axes stay level
         rows = max(legend_height(panels[i], w) for i, _, _, w, _ in boxes)
         legend = self.legend
+        shortest = min(h for *_, h in boxes)
         if legend is None:
-            legend = True if rows <= min(h for *_, h in boxes) // 4 else "hint"
+            legend = True if rows <= shortest // 4 else "hint"
+        if legend is True and rows > 1 and not legend_fits(rows, shortest):
+            legend = "hint"  # the data keeps its rows; the legend collapses first
         rows = rows if legend is True else int(legend == "hint")
         return [(r, c, draw_panel(panels[i], w, h, self.zoom, self.highlight, legend, rows))
                 for i, r, c, w, h in boxes]

@@ -23,6 +23,8 @@ MAX_ROWS = 500
 #: RGB per cell class (the glyph in the text carries the same meaning without colour).
 KIND_STYLES = {"fail": "bold rgb(255,95,95)", "tight": "rgb(240,200,60)",
                "comfortable": "rgb(110,210,110)", "": ""}
+#: The same without colour (NO_COLOR): a failing cell stands out, never dimmer than the text.
+MONO_STYLES = {"fail": "bold reverse", "tight": "bold", "comfortable": "", "": ""}
 #: Sorts remembered (the last one leads, the earlier ones order its ties).
 SORT_DEPTH = 3
 
@@ -140,11 +142,11 @@ class Sheet(DataTable):
             mark = " ▼" if self.sort_reverse else " ▲"
         return Text(c.label + mark, style="bold" if c.field else "")
 
-    @staticmethod
-    def _cell(cell, column: Column) -> Text:
+    def _cell(self, cell, column: Column) -> Text:
         if cell is None:
             return Text("")
-        return Text(cell.text, style=KIND_STYLES.get(cell.kind, ""),
+        styles = MONO_STYLES if self.app.no_color else KIND_STYLES
+        return Text(cell.text, style=styles.get(cell.kind, ""),
                     justify="right" if column.numeric else "left")
 
     def move_to_key(self, key: str) -> bool:
