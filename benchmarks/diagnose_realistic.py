@@ -252,8 +252,9 @@ def draw_case(index: int, family: str, rng: np.random.Generator, machines_: Mapp
             kinds = kinds_for(m, axis)
             n = int(rng.integers(1, 4))
             chosen = [str(k) for k in rng.choice(kinds, size=min(n, len(kinds)), replace=False)]
-        elif family == "out-of-library":
-            chosen = [str(rng.choice(OUT_OF_LIBRARY))]
+        elif family == "out-of-library":  # backlash needs a load torque to drop
+            loaded = bool(np.any(m.cycle.axis(axis).tau != 0))
+            chosen = [str(rng.choice(OUT_OF_LIBRARY if loaded else ("bump",)))]
         elif family == "compensated-joint":  # issue 9 item 6: the trace is what the model misses
             chosen = ["coulomb", "viscous", "offset"]
         else:
