@@ -508,6 +508,9 @@ def summary(scores: Sequence[AxisScore]) -> dict[str, Any]:
         "control_floor_e2_max": max((c.floor_e2_sigma for c in controls), default=math.nan),
         "false_alarms": [(s.case, s.machine, s.axis, s.reported, s.ambiguous, s.unexplained)
                          for s in alarms],
+        "false_alarms_by_family": {f: f"{sum(s.family == f for s in alarms)} of "
+                                      f"{sum(s.family == f for s in controls)}"
+                                   for f in sorted({s.family for s in controls})},
         "residual_right_max": worst,
         "joint_excess": [(s.case, round(s.residual_sigma, 3), round(s.least_squares_sigma, 3))
                          for s in scores if s.family == "compensated-joint"],
@@ -564,7 +567,8 @@ def print_report(scores: Sequence[AxisScore], result: Mapping[str, Any], cases: 
     print(f"exactly right on effects >= {STRONG:g} sigma: {100 * r['exact_share_strong']:.1f} % of "
           f"{r['strong_axes']} axes (target >= {100 * TARGETS['exact']:.0f} %): {yes[t['exact']]}")
     print(f"false alarms on controls: {100 * r['false_alarm_share']:.1f} % of {r['control_axes']} "
-          f"axes (target <= {100 * TARGETS['false_alarms']:.0f} %): {yes[t['false_alarms']]}")
+          f"axes (target <= {100 * TARGETS['false_alarms']:.0f} %): {yes[t['false_alarms']]} ("
+          + ", ".join(f"{f} {n}" for f, n in r["false_alarms_by_family"].items()) + ")")
     print(f"final residual on right answers: median {r['residual_right_median']:.3f} sigma, max "
           f"{r['residual_right_max']:.3f} sigma (target <= {TARGETS['residual']:g}): "
           f"{yes[t['residual']]}")
@@ -578,14 +582,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--cases", type=int, default=240)
     parser.add_argument("--seed", type=int, default=2026)
     parser.add_argument("--quick", action="store_true", help="40 cases (a few minutes)")
+    parser.add_argument("--smoke", action="store_true", help="the 3 cases of smoke() (seconds)")
     parser.add_argument("--json", metavar="OUT", help="write every axis score and the summary")
     args = parser.parse_args(argv)
     cases = 40 if args.quick else args.cases
     catalog, ms = setting()
     wall = time.perf_counter()
     scores: list[AxisScore] = []
-    for case in plan(cases, args.seed, ms):
-        got, _ = run_case(case, ms, catalog)
+    if args.smoke:
+        runs = [(case, got) for case, got, _ in smoke(args.seed)]
+        cases = len(runs)
+    else:
+        runs = ((case, run_case(case, ms, catalog)[0]) for case in plan(cases, args.seed, ms))
+    for case, got in runs:
         scores.extend(got)
         bad = [f"{s.axis}:{s.category}" for s in got if s.category not in ("exact", "clean",
                                                                            "ambiguous-ok")]
