@@ -250,3 +250,24 @@ def test_without_colour_a_failing_cell_is_reversed_not_dimmed(study):
         app.no_color = False
         assert "rgb(255,95,95)" in str(sheet._cell(row.cells["x.worst"], column).style)
     drive(study, scenario)
+
+
+def test_the_pairs_filter_may_name_the_pds_margins_of_another_axis(study):
+    async def scenario(app, pilot):
+        await pilot.press("enter")
+        assert await until(pilot, lambda: sheet_on(app, FeasibilityScreen))
+        sheet = app.screen.query_one(Sheet)
+        await pilot.press("P")
+        assert await until(pilot, lambda: len(sheet.rows_model) == 40)
+        worst = best_margins(app.session.sizing().axes[1].table(False))
+        cat = app.session.catalog
+        expected = sorted(f"{p.id}/{t.id}" for p, w in zip(cat.pds, worst) if w >= 2.5
+                          for t in cat.transmissions if t.ratio <= 12)
+        await pilot.press("F")
+        assert await until(pilot, lambda: isinstance(app.screen, InputDialog))
+        app.screen.query_one("#dialog-input").value = "z.worst >= 2.5 and ratio <= 12"
+        await pilot.press("enter")
+        assert await until(pilot, lambda: isinstance(app.screen, FeasibilityScreen)
+                           and len(sheet.rows_model) < 40)
+        assert sorted(r.key for r in sheet.rows_model) == expected and expected
+    drive(study, scenario)

@@ -12,8 +12,9 @@ from app.tui import figures
 from app.tui.screens.base import EditTarget
 from app.tui.screens.dialogs import InputDialog
 from app.tui.screens.sheet_screen import SheetScreen
-from app.tui.sheets import (FEASIBILITY_COLUMNS, MARGIN_LEGEND, RowFilter, feasibility_rows,
-                            parse_ratio_range, plural)
+from app.tui.sheets import (FEASIBILITY_COLUMNS, MARGIN_LEGEND, Row, RowFilter,
+                            feasibility_rows, parse_ratio_range, plural, triage_columns,
+                            triage_rows)
 from app.tui.widgets.plot import PlotView
 
 
@@ -46,6 +47,22 @@ class FeasibilityScreen(SheetScreen):
             ids = [p.id for p in s.catalog.pds]
             pds = ids.index(self.filter.pds) if self.filter.pds in ids else None
         return feasibility_rows(s.table(), s.catalog, pds)
+
+    def filter_columns(self):
+        """The pairs' columns and, by PDS, the triage sheet's (e.g. `axis2.worst >= 1.2 and
+        ratio <= 12`: pairs whose PDS has a margin of 1.2 on axis 2)."""
+        own = {c.key for c in FEASIBILITY_COLUMNS}
+        return FEASIBILITY_COLUMNS + [c for c in triage_columns(self.session.axis_names)
+                                      if c.key not in own]
+
+    def filter_rows(self, rows):
+        """Each pair with its PDS's triage cells beside its own (its own win a shared key)."""
+        if self.filter.expression is None:
+            return rows
+        s = self.session
+        triage = triage_rows(s.sizing(), s.ideal)
+        return [Row(r.key, {**triage[r.pds].cells, **r.cells}, r.pds, r.transmission, r.feasible)
+                for r in rows]
 
     def status_text(self) -> str:
         return (f"{self.session.axis_name}: {plural(self.sheet.shown_text(), 'pair')} · "

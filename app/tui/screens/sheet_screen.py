@@ -69,9 +69,19 @@ class SheetScreen(StudyScreen):
     def status_text(self) -> str:
         raise NotImplementedError
 
+    def filter_columns(self) -> list[Column]:
+        """The columns a filter expression may name (the sheet's own, unless overridden)."""
+        return self.columns()
+
+    def filter_rows(self, rows: list[Row]) -> list[Row]:
+        """The rows the filter sees, one per row (the rows themselves, unless overridden)."""
+        return rows
+
     # --- drawing --------------------------------------------------------------------------
     def refresh_study(self) -> None:
-        self.sheet.show(self.columns(), [r for r in self.all_rows() if self.filter.keep(r)])
+        rows = self.all_rows()
+        self.sheet.show(self.columns(), [r for r, seen in zip(rows, self.filter_rows(rows))
+                                         if self.filter.keep(seen)])
         self.set_status(self.status_text())
         self._refresh_plot()
 
@@ -115,14 +125,15 @@ class SheetScreen(StudyScreen):
 
         def check(text: str) -> str | None:
             try:
-                parse_filter(text, self.columns())
+                parse_filter(text, self.filter_columns())
             except FilterError as exc:
                 return str(exc)
             return None
 
         def done(text: str | None) -> None:
             if text is not None:
-                self.filter = replace(self.filter, expression=parse_filter(text, self.columns()))
+                self.filter = replace(self.filter,
+                                      expression=parse_filter(text, self.filter_columns()))
                 self.refresh_study()
         current = self.filter.expression.text if self.filter.expression else ""
         self.app.push_screen(InputDialog(f"Filter the rows ({FILTER_HELP}; empty: none)",
