@@ -31,6 +31,9 @@ ALPHA_TOLERANCE = 0.05
 #: Largest magnitude of a cycle value in SI: far above any machine (1e9 rad/s, N·m, s), far below
 #: where the engine's squares and products would overflow.
 MAX_MAGNITUDE = 1e9
+#: Smallest nonzero magnitude of a cycle value: far below any physical one, far above the
+#: subnormal numbers whose reciprocals overflow.
+MIN_MAGNITUDE = 1e-100
 #: First characters a spreadsheet reads as a formula: refused at the start of an axis name, which
 #: kaplane writes back into CSV headers.
 FORMULA_STARTS = ("=", "+", "-", "@")
@@ -247,11 +250,12 @@ class SamplePlaces:
 
 def _check_finite(origin: str, column: str, arr: np.ndarray, place: SamplePlaces) -> None:
     """Refuse NaN, infinite and absurdly large values, naming the first one's line."""
-    bad = np.nonzero(~(np.abs(arr) <= MAX_MAGNITUDE))[0]
+    size = np.abs(arr)
+    bad = np.nonzero(~(size <= MAX_MAGNITUDE) | ((size > 0) & (size < MIN_MAGNITUDE)))[0]
     if bad.size:
         value = float(arr[bad[0]])
         expected = ("a finite number" if not math.isfinite(value)
-                    else f"a number of magnitude at most {MAX_MAGNITUDE:g} (SI)")
+                    else f"0 or a number of magnitude {MIN_MAGNITUDE:g} to {MAX_MAGNITUDE:g} (SI)")
         raise KaplaneError(origin, f"{place(int(bad[0]))}, column {column}", expected, f"{value:g}")
 
 

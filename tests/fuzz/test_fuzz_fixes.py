@@ -1,0 +1,84 @@
+"""The smaller points of issue 10, each against an independent computation: the rejection hint
+is the nearest miss of the table shown (size, size --ideal, the report's page 6), a study file's
+odd effect is a clear error, user text cannot drive the terminal, degenerate cycle values are
+refused where they would break the engine."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app import PROJECT_ROOT
+from app.diagnose.study import load_study
+from app.engine.study import first_rejection, size_study
+from app.model.catalog import load_catalog
+from app.model.cycle import build_cycle, load_cycle
+from app.model.errors import KaplaneError, printable
+from app.plots.report import rejected_table
+
+CYCLE = PROJECT_ROOT / "cycles" / "delta-payload-4kg.yaml"
+CATALOG = PROJECT_ROOT / "catalogs" / "paper.yaml"
+
+
+@pytest.fixture(scope="module", params=["power-flow", "paper"])
+def sizing(request):
+    return size_study(load_cycle(CYCLE), load_catalog(CATALOG), request.param)
+
+
+@pytest.mark.parametrize("ideal", [False, True])
+def test_rejection_hint_is_the_nearest_miss_of_the_table_shown(sizing, ideal):
+    hints = 0
+    for a in sizing.axes:
+        table = a.table(ideal)
+        worst = np.full(table.worst.shape, np.inf)
+        for values in table.margins().values():  # the smallest margin that applies, recomputed
+            worst = np.where(np.isfinite(values), np.minimum(worst, values), worst)
+        for p, pid in enumerate(table.pds_ids):
+            why = first_rejection(sizing, a.name, p, ideal)
+            if a.pds.reject_rms[p] or a.pds.reject_ube[p] or not a.pds.feasible[p]:
+                continue
+            if table.feasible[p].any():
+                assert why is None, (pid, why)  # `size --ideal` never explains away an ok pair
+                continue
+            nearest = int(np.argmax(np.where(table.feasible[p], -np.inf, worst[p])))
+            assert f"nearest miss {table.transmission_ids[nearest]}: " in why, (pid, why)
+            assert why.endswith("; ".join(table.reasons(p, nearest)))
+            hints += 1
+    assert hints or ideal  # the paper study has PDS rejected by the catalogue's ratios
+
+
+def test_report_page_of_rejections_quotes_the_nearest_miss(sizing):
+    rows = rejected_table(sizing).rows
+    misses = [why for _, _, why in rows if "no catalogue ratio" in why]
+    assert misses and all("nearest miss G" in why for why in misses)
+
+
+def test_study_file_with_a_list_as_effect(tmp_path):
+    path = tmp_path / "c.study.yaml"
+    path.write_text("pds: PDS4\ntransmission: G9\nadded:\n  axis1:\n    - effect: [1]\n")
+    with pytest.raises(KaplaneError, match=r"c.study.yaml: added.axis1\[0\].effect: expected"):
+        load_study(path)
+
+
+def test_control_characters_are_escaped_in_error_lines():
+    assert printable("PDS\x1b[2J1\n") == "PDS\\x1b[2J1\\n" and printable("ω ok") == "ω ok"
+    exc = KaplaneError("cat.yaml", "pds[0].id", "an id", '"\x1b]0;title\x07"')
+    assert str(exc).isprintable() and "\\x1b]0;title\\x07" in str(exc)
+
+
+T = np.linspace(0.0, 0.3, 4)
+
+
+@pytest.mark.parametrize("columns, words", [
+    ({"a.omega": np.zeros(4), "a.tau": np.ones(4)}, "column a.omega: expected a speed that is "
+                                                    "not zero in every sample"),
+    ({"a.omega": np.ones(4), "a.tau": np.array([1, 1, 2e-311, 1])},
+     "line 3, column a.tau: expected 0 or a number of magnitude 1e-100 to 1e+09"),
+    ({"a.omega": np.ones(4) * 2e9, "a.tau": np.ones(4)}, "line 1, column a.omega"),
+    ({"=cmd|' /C calc'!A0.omega": np.ones(4), "=cmd|' /C calc'!A0.tau": np.ones(4)}, "formula"),
+    ({"a\x1b.omega": np.ones(4), "a\x1b.tau": np.ones(4)}, "printable"),
+], ids=["never moves", "subnormal", "beyond 1e9", "formula axis", "escape in axis"])
+def test_degenerate_cycle_values(columns, words):
+    with pytest.raises(KaplaneError) as info:
+        build_cycle("c", T, columns, origin="c.csv", lines=np.arange(1, 5))
+    assert words in str(info.value) and str(info.value).isprintable()
