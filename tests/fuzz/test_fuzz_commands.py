@@ -8,6 +8,7 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from fuzz_run import kaplane, refused, succeeded
@@ -187,3 +188,24 @@ def test_manifest_data_outside_its_folder(files):
 def test_tui_with_a_bad_file_exits_2_before_textual(files, args, words):
     args = [files[a[1:-1]] if a.startswith("{") else a for a in args]
     refused(kaplane(*args, cwd=PROJECT_ROOT), *words)
+
+
+def trace_file(folder: Path, name: str, speed: float, span: float) -> Path:
+    """A 16-sample drive trace of axis1 over `span` seconds, speeds `speed` × a sine."""
+    t = np.linspace(0.0, span, 16).tolist()
+    rows = [f"{x!r},{speed * math.sin(3 * x)!r},{0.1 * math.cos(3 * x)!r}" for x in t]
+    path = folder / name
+    path.write_text("t,axis1.omega_m,axis1.tau_m\n" + "\n".join(rows) + "\n")
+    return path
+
+
+def test_16_sample_trace_is_not_aligned_at_an_absurd_offset(tmp_path):
+    refused(kaplane("diagnose", "--pds", "PDS4", "--transmission", "G9", "--measured",
+                    trace_file(tmp_path, "short.csv", 100.0, 0.015)),
+            "expected a recording of at least one cycle period (3.93 s), found 0.015 s")
+
+
+def test_trace_speeds_times_1e300_overflowing_the_alignment(tmp_path):
+    refused(kaplane("diagnose", "--pds", "PDS4", "--transmission", "G9", "--measured",
+                    trace_file(tmp_path, "huge.csv", 1e300, 8.0)),
+            "huge.csv: line 3, column axis1.omega_m", "magnitude at most 1e+09")
