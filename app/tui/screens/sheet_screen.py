@@ -95,7 +95,8 @@ class SheetScreen(StudyScreen):
     def _show_status(self) -> None:
         """The status line, led by the pane that has the keys."""
         pane = "plot" if self.plot.has_focus else "sheet"
-        line = Text(f"[{pane}]", style="bold reverse")
+        line = Text()
+        line.append(f"[{pane}]", style="bold reverse")
         line.append(" " + self._status)
         self.query_one("#status", Static).update(line)
 
