@@ -177,20 +177,24 @@ def test_import_maps_refuse_or_import_a_bounded_cycle(folder, time, axes, period
 
 
 @FUZZ
-@given(key=st.sampled_from(["J_m", "omega_max", "tau_rated", "tau_max", "price"]),
+@given(entry=st.sampled_from([("pds", k) for k in ("J_m", "omega_max", "tau_rated", "tau_max",
+                                                   "price")]
+                             + [("transmissions", k) for k in ("ratio", "J_t", "efficiency",
+                                                               "T2max", "n1max", "price")]),
        value=st.one_of(NUMBERS, st.sampled_from(["1e-300 kg*m**2", "1e300 N*m", "1e30 rpm"])))
-def test_catalogue_values_stay_where_the_engine_cannot_overflow(folder, key, value):
+def test_catalogue_values_stay_where_the_engine_cannot_overflow(folder, entry, value):
+    section, key = entry
     doc = yaml.safe_load((DATA / "model_catalog_small.yaml").read_text(encoding="utf-8"))
-    doc["pds"][1][key] = value
+    doc[section][1][key] = value
     path = folder / "catalog.yaml"
     path.write_text(yaml.safe_dump(doc), encoding="utf-8")
     try:
         catalog = load_catalog(path)
     except KaplaneError as exc:
-        assert f"pds[1].{key}" in one_line_error(exc, path)
+        assert f"{section}[1].{key}" in one_line_error(exc, path)
         return
     kinds = {"J_m": "inertia", "omega_max": "speed", "tau_rated": "torque", "tau_max": "torque"}
-    if key in kinds:
+    if section == "pds" and key in kinds:
         low, high = MAGNITUDES[kinds[key]]
         field = {"J_m": "j_m"}.get(key, key)
         assert low <= getattr(catalog.pds[1], field) <= high
