@@ -364,7 +364,7 @@ class KaplaneApp(App):
                                      parse_cell(value)))
         fields = ", ".join(k for k in entry if k not in ("id",))
         self.push_screen(InputDialog(f"{name}: type field = value (fields: {fields})",
-                                     placeholder="field = value, for example: tau_rated = 0.9 N*m"),
+                                     placeholder="e.g. tau_rated = 0.9 N*m"),
                          done_pair)
 
     def action_add_entry(self) -> None:
@@ -482,8 +482,8 @@ class KaplaneApp(App):
             self.push_screen(ConfirmDialog(f"{exc.path} changed on disk since it was loaded "
                                            "(or already exists). Overwrite it?"), answer)
             return
-        except OSError as exc:
-            self.push_screen(ErrorDialog("Could not save", f"{exc.filename}: {exc.strerror}"))
+        except KaplaneError as exc:  # a folder missing or unwritable, a path that is a folder
+            self.push_screen(ErrorDialog("Could not save", str(exc)))
             return
         self._update_title()
         self.notify(f"Saved {written}")

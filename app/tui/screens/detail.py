@@ -29,7 +29,7 @@ def detail_lines(session, p: int, t: int | None = None) -> list[str]:
     an, opt, table = a.pds, a.optima, s.table()
     yes = lambda flag: "✗ yes, rejected" if flag else "✓ no"  # noqa: E731
     lines = [
-        f"{pds.id} — {pds.name}   axis {a.name}, {'ideal' if s.ideal else 'real'} "
+        f"{pds.id} — {pds.name}   {a.name}, {'ideal' if s.ideal else 'real'} "
         f"transmissions, efficiency {s.mode}",
         "",
         f"K_pds,max = {an.k_pds_max[p]:.4g}   A_pds,rated = {an.a_pds_rated[p]:.4g}   "
