@@ -36,6 +36,7 @@ class SheetScreen(StudyScreen):
         super().__init__()
         self.filter = row_filter or RowFilter()
         self._status = ""
+        self._plotted: str | None = None
 
     def compose(self) -> ComposeResult:
         yield TitleBar()
@@ -83,6 +84,12 @@ class SheetScreen(StudyScreen):
         self.sheet.show(self.columns(), [r for r, seen in zip(rows, self.filter_rows(rows))
                                          if self.filter.keep(seen)])
         self.set_status(self.status_text())
+        self._plot_row()
+
+    def _plot_row(self) -> None:
+        """The K–A plane for the row under the cursor, and which row that was."""
+        row = self.sheet.current_row
+        self._plotted = row.key if row else None
         self._refresh_plot()
 
     def _refresh_plot(self) -> None:
@@ -105,7 +112,8 @@ class SheetScreen(StudyScreen):
             self._show_status()
 
     def on_sheet_row_chosen(self, event: Sheet.RowChosen) -> None:
-        self._refresh_plot()
+        if event.key != self._plotted:  # the first row's arrival after a redraw draws nothing new
+            self._plot_row()
 
     def cycle_layout(self) -> None:
         """Sheet and plot → sheet → plot → both; the keys go to the sheet whenever it shows."""
