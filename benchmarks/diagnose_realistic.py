@@ -9,12 +9,17 @@ benchmarks/realistic_traces.py, runs `app.diagnose.study.diagnose` and scores ev
 the truth: effect set exactly right / superset / subset / wrong / ambiguous, where a torque-
 constant error, exactly equivalent to efficiency + rotor inertia, is right when called ambiguous;
 the side of each two-sided effect (right / "either" / wrong, "either" being right when the trace
-cannot tell); the final residual in σ; false alarms on the controls; the time per case.
+cannot tell); parameter errors; the final residual in σ; false alarms on the controls, with what
+no effect explains on them (the model floor); the time per case. A family of compensated robot
+joints (ratio 1, η = 1, model torque zero) carries Coulomb + viscous friction + an offset, and
+the least-squares residual of their true shapes, which the diagnosis should reach.
 
 Targets (issue 9): ≥ 95 % exactly right on axes whose effects are all ≥ 3 σ, ≤ 1 % false alarms
-on control axes, final residual ≤ 1.2 σ on right answers, < 2 s per 3-axis 150,000-sample case.
+on control axes, final residual ≤ 1.2 σ on right answers (with effects the library holds),
+< 2 s per 3-axis 150,000-sample case.
 
-Run: python benchmarks/diagnose_realistic.py [--cases N] [--seed S] [--quick] [--json out.json]
+Run: python benchmarks/diagnose_realistic.py [--cases N] [--seed S] [--quick | --smoke]
+     [--json out.json]
 """
 
 from __future__ import annotations
@@ -92,7 +97,8 @@ def verdict(result: Any) -> Verdict:
     final = ladder[-1] if ladder else result.figures.rms
     if hasattr(result, "final"):
         final = math.sqrt(result.final.mse_ratio) * result.noise
-    return Verdict(frozenset(result.selected), tuple(frozenset(a.effects) for a in result.ambiguous),
+    groups = tuple(frozenset(a.effects) for a in result.ambiguous)
+    return Verdict(frozenset(result.selected), groups,
                    bool(result.unexplained), dict(getattr(result, "sides", {}) or {}), final,
                    ladder)
 
@@ -192,7 +198,8 @@ def draw_hidden(rng: np.random.Generator, machine: Machine, axis: str, kind: str
     elif kind == "cogging":
         nyquist = 0.8 * np.pi * rate / (omega_l * i)
         orders = [n for n in (2, 3, 4, 6, 8, 12, 24) if n <= 0.5 * nyquist] or [1]
-        p = {"A": 1.0, "order": float(rng.choice(orders)), "phase": float(rng.uniform(-np.pi, np.pi))}
+        p = {"A": 1.0, "order": float(rng.choice(orders)),
+             "phase": float(rng.uniform(-np.pi, np.pi))}
     elif kind == "bump":
         theta = machine.axes[axis].state(machine.cycle.t).theta
         lo, hi = float(np.min(theta)), float(np.max(theta))
@@ -475,7 +482,9 @@ def summary(scores: Sequence[AxisScore]) -> dict[str, Any]:
         g[s.category] = g.get(s.category, 0) + 1
     strong = [s for s in scores if s.truth and s.family in ("effects", "compensated-joint")
               and min(s.sizes) >= STRONG]
-    right = [s for s in scores if s.category in ("exact", "ambiguous-ok")]
+    # an out-of-library effect left unexplained is right, and leaves its residual on purpose
+    right = [s for s in scores if s.category in ("exact", "ambiguous-ok") and s.truth
+             and s.family != "out-of-library"]
     controls = [s for s in scores if not s.truth]
     alarms = [s for s in controls if s.category == "false-alarm"]
     long_times = {s.case: s.seconds for s in scores if s.family == "long-control"}

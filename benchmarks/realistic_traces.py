@@ -534,8 +534,8 @@ def bench_catalog(paper: Catalog, datasheets: Catalog) -> Catalog:
 def there_and_back(distance: float, move: float, dwell: float, law: str, **params: float
                    ) -> tuple[Move, ...]:
     """A move, a dwell, the move back and a longer dwell."""
-    return (Move(move, distance, law, params), Move(dwell), Move(0.8 * move, -distance, law, params),
-            Move(1.5 * dwell))
+    return (Move(move, distance, law, params), Move(dwell),
+            Move(0.8 * move, -distance, law, params), Move(1.5 * dwell))
 
 
 def machines(catalog: Catalog, cycles_dir) -> dict[str, Machine]:

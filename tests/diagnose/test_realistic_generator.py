@@ -60,7 +60,8 @@ def test_load_side_coulomb_reaches_the_motor_through_ratio_and_power_flow(bench)
         got = (motor_torque(m, axis, s, (h,)) - motor_torque(m, axis, s))
         # the change of τ_m where the nominal flow keeps its direction is the friction's share
         same = (load.tau * load.omega >= 0) == drives
-        want = np.where(drives, friction / (tr.ratio * tr.efficiency), friction * tr.eta_r / tr.ratio)
+        want = np.where(drives, friction / (tr.ratio * tr.efficiency),
+                        friction * tr.eta_r / tr.ratio)
         assert np.max(np.abs(got[same] - want[same])) < 1e-12
         assert np.count_nonzero(same & drives) > 100 and np.count_nonzero(same & ~drives) > 100
         # where the friction turns the flow, the whole load torque changes its factor
