@@ -180,3 +180,19 @@ def test_the_benchmark_scores_verdicts_by_the_truth():
     assert categorise([], v(unexplained=True)) == "false-alarm"
     assert expected("offset", "motor", ("gravity",)) == ("gravity", "motor")
     assert expected("static", "load", ids) == ("static", "load")
+
+
+def test_the_coarse_cycle_is_every_kth_row_of_the_fine_one_over_the_same_period(bench):
+    fine = bench["delta-2kg"].cycle
+    for k in (5, 7):
+        coarse = bench["delta-2kg"].coarse(k)
+        rows = np.arange(0, fine.t.size - 1, k)
+        if (fine.t.size - 1) % k == 0:
+            rows = np.append(rows, fine.t.size - 1)  # closed: the last row is the first again
+        assert coarse.period == fine.period
+        assert np.array_equal(coarse.t, fine.t[rows])
+        for a, b in zip(coarse.axes, fine.axes):
+            assert np.array_equal(a.tau, b.tau[rows])
+            assert np.array_equal(a.extras["dtau_dpayload"], b.extras["dtau_dpayload"][rows])
+    assert bench["delta-2kg"].coarse(7).t[-1] < fine.period  # 3930 rows: 7 wraps, 5 closes
+    assert bench["delta-2kg"].coarse(5).t[-1] == fine.t[-1]
