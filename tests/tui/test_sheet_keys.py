@@ -68,6 +68,8 @@ def test_search_jumps_as_you_type_and_n_goes_on(study):
         await pilot.press("slash")
         await type_text(pilot, "g12")
         assert await until(pilot, lambda: sheet.current_row.key == "PDS1/G12")
+        lines = screen_text(app).splitlines()
+        assert lines[-2].startswith(" / g12") and "Help" in lines[-1]  # the line above the keys
         await pilot.press("enter")
         assert await until(pilot, lambda: sheet.has_focus)
         await pilot.press("n")

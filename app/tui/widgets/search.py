@@ -17,7 +17,7 @@ class SearchLine(Horizontal):
     """Hidden until a sheet opens it; `mode` is "search" or "goto"."""
 
     DEFAULT_CSS = """
-    SearchLine { dock: bottom; height: 1; display: none; background: $panel; }
+    SearchLine { height: 1; display: none; background: $panel; }
     SearchLine.-open { display: block; }
     SearchLine Label { width: auto; padding: 0 1; text-style: bold; }
     SearchLine Input { border: none; height: 1; padding: 0; width: 1fr; background: $panel; }
