@@ -2,19 +2,23 @@
 and saving the edited YAML atomically, in the user's own units, without clobbering a file that
 changed on disk since it was loaded.
 
-Edits act on the document as read (each entry's `raw` mapping), so a saved file keeps
-"0.8 N*m" as written; only the changed entry is validated again, which keeps an edit on a
-2,000-entry catalogue fast. Snapshots are shared, never mutated, so undo is a pointer move.
+Edits act on the document as read by `safe_load` (each entry's `raw` mapping), and only the
+changed entry is validated again, which keeps an edit on a 2,000-entry catalogue fast. Snapshots
+are shared, never mutated, so undo is a pointer move. A save replays the edits on the file's own
+text through ruamel.yaml's round trip (`rewrite`), so comments, blank lines, quoting, key order
+and number formats stay as the user wrote them and only the edited lines change; the TUI and any
+scripted edit save through it.
 """
 
 from __future__ import annotations
 
 import hashlib
+import io
 import os
 import re
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any, Literal, Mapping
+from typing import Any, Literal, Mapping, Sequence
 
 import yaml
 
@@ -99,39 +103,170 @@ def file_digest(path: Path) -> str | None:
         return None
 
 
-def header_comments(text: str) -> str:
-    """The comment block at the top of a YAML file, kept verbatim when the file is saved."""
-    lines = []
-    for line in text.splitlines(keepends=True):
-        if line.lstrip().startswith("#") or (lines and not line.strip()):
-            lines.append(line)
+def _round_trip(text: str):
+    """A ruamel.yaml round-trip reader/writer laid out like `text` (indents guessed from it,
+    quotes kept, no line re-wrapped)."""
+    from ruamel.yaml import YAML
+    from ruamel.yaml.util import load_yaml_guess_indent
+
+    _, sequence, offset = load_yaml_guess_indent(text)
+    match = re.search(r"^[^\s#-][^:#]*:[ \t]*(?:#.*)?\n(?:[ \t]*(?:#.*)?\n)*( +)[^\s#-]", text,
+                      re.MULTILINE)
+    rt = YAML(typ="rt")
+    rt.preserve_quotes = True
+    rt.width = 4096
+    rt.indent(mapping=len(match.group(1)) if match else 2, sequence=sequence or 2,
+              offset=offset or 0)
+    return rt
+
+
+def rewrite(text: str, edits: Sequence["Edit"]) -> str:
+    """`text` (a catalogue as written) with `edits` applied by ruamel.yaml's round trip: with no
+    edit it comes back byte for byte; an edited value changes its own line, an added or removed
+    entry or field only its own lines."""
+    rt = _round_trip(text)
+    doc = rt.load(text)
+    for edit in edits:
+        _apply_rt(doc, edit)
+    out = io.StringIO()
+    rt.dump(doc, out)
+    return out.getvalue()
+
+
+def _apply_rt(doc, edit: "Edit") -> None:
+    """Apply one (already validated) edit to a round-trip document."""
+    from ruamel.yaml.comments import CommentedMap
+
+    entries = doc[edit.section]
+    if isinstance(edit, SetField):
+        entry = entries[edit.index]
+        keys = list(entry)
+        if edit.value is None:
+            if edit.field in entry:
+                at = keys.index(edit.field)
+                if at:
+                    _move_tail(_slot(entry, edit.field), _slot(entry, keys[at - 1]))
+                del entry[edit.field]
+        elif edit.field in entry:
+            below = _slot(entry, edit.field)
+            entry[edit.field] = _like(edit.value, entry[edit.field])
+            _move_tail(below, _slot(entry, edit.field))
         else:
-            break
-    while lines and not lines[-1].strip():
-        lines.pop()
-    return "".join(lines)
+            entry[edit.field] = _like(edit.value, _model(entries, edit.field))
+            _move_tail(_slot(entry, keys[-1]), _slot(entry, edit.field))
+    elif isinstance(edit, AddEntry):
+        index = len(entries) if edit.index is None else edit.index
+        new = CommentedMap((k, _like(v, _model(entries, k))) for k, v in edit.entry.items())
+        entries.insert(index, new)
+        if index:
+            _move_tail(_last(entries[index - 1]), _last(new))
+    elif isinstance(edit, DeleteEntry):
+        if edit.index:
+            _move_tail(_last(entries[edit.index]), _last(entries[edit.index - 1]))
+        else:
+            _put_before(entries, _take_tail(_last(entries[0])))
+        del entries[edit.index]
 
 
-class _IndentedDumper(yaml.SafeDumper):
-    """A safe dumper that indents list items under their key (easier to read and to diff)."""
-
-    def increase_indent(self, flow: bool = False, indentless: bool = False):
-        return super().increase_indent(flow, False)
+def _model(entries, key: str) -> Any:
+    """The value of `key` in the first entry that has it: the style a new value copies."""
+    return next((e[key] for e in entries if key in e), None)
 
 
-def dump_document(doc: Mapping[str, Any], header: str = "") -> str:
-    """The catalogue document as YAML text: header comments, then fields in their order."""
-    body = yaml.dump(_plain(doc), Dumper=_IndentedDumper, sort_keys=False, allow_unicode=True,
-                     default_flow_style=False, width=100)
-    return (header.rstrip("\n") + "\n" if header else "") + body
+def _like(value: Any, model: Any) -> Any:
+    """`value` as a round-trip node styled like `model` (quotes of a text, flow style of a list),
+    and quoted where PyYAML would read the plain text as something else (e.g. `yes`)."""
+    from ruamel.yaml.comments import CommentedMap, CommentedSeq
+    from ruamel.yaml.scalarstring import DoubleQuotedScalarString, SingleQuotedScalarString
+
+    if isinstance(value, Mapping):
+        return CommentedMap((k, _like(v, model.get(k) if isinstance(model, Mapping) else None))
+                            for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        inner = model[0] if isinstance(model, list) and model else None
+        seq = CommentedSeq(_like(v, inner) for v in value)
+        if getattr(model, "fa", None) is not None and model.fa.flow_style():
+            seq.fa.set_flow_style()
+        return seq
+    if isinstance(value, str):
+        if isinstance(model, (DoubleQuotedScalarString, SingleQuotedScalarString)):
+            return type(model)(value)
+        if not _reads_back(value):
+            return DoubleQuotedScalarString(value)
+    return value
 
 
-def _plain(obj: Any) -> Any:
-    if isinstance(obj, Mapping):
-        return {str(k): _plain(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_plain(v) for v in obj]
-    return obj
+def _reads_back(text: str) -> bool:
+    """Whether PyYAML (YAML 1.1, as the loader reads) takes `text` written plain as that text."""
+    try:
+        return text == text.strip() and yaml.safe_load(text) == text
+    except yaml.YAMLError:
+        return False
+
+
+def _slot(node, key) -> tuple[dict, Any, int, str]:
+    """Where the comment and blank lines below `node[key]` are kept: the comment slot of that
+    key (position 2 in a mapping, 0 in a sequence), or of the last item inside its value when
+    that is a block mapping or list; and the line end a comment there starts with (none after
+    a folded or literal text, which ends its own line)."""
+    from ruamel.yaml.comments import CommentedMap, CommentedSeq
+    from ruamel.yaml.scalarstring import FoldedScalarString, LiteralScalarString
+
+    value = node[key]
+    if isinstance(value, (CommentedMap, CommentedSeq)) and value and not value.fa.flow_style():
+        return _slot(value, list(value)[-1] if isinstance(value, CommentedMap) else len(value) - 1)
+    lead = "" if isinstance(value, (FoldedScalarString, LiteralScalarString)) else "\n"
+    return node.ca.items, key, 2 if isinstance(node, CommentedMap) else 0, lead
+
+
+def _last(node) -> tuple[dict, Any, int, str]:
+    """The comment slot below a whole entry (that of its last key)."""
+    return _slot(node, list(node)[-1])
+
+
+def _move_tail(src: tuple[dict, Any, int, str], dst: tuple[dict, Any, int, str]) -> None:
+    """Move the comment and blank lines kept in slot `src` to slot `dst` (after what that one
+    holds), leaving each line's own end-of-line comment where it is."""
+    token = _take_tail(src)
+    if token is None:
+        return
+    items, key, pos, lead = dst
+    slot = items.setdefault(key, [None] * 4)
+    if slot[pos] is None:
+        token.value = lead + token.value
+        slot[pos] = token
+    else:
+        slot[pos].value += token.value
+
+
+def _take_tail(src: tuple[dict, Any, int, str]):
+    """Detach the lines below slot `src` (not its end-of-line comment) as a comment token."""
+    import copy
+
+    items, key, pos, lead = src
+    token = items.get(key, [None] * 4)[pos]
+    if token is None:
+        return None
+    eol, below = ("", token.value) if not lead else token.value.partition("\n")[::2]
+    if not below:
+        return None
+    if eol:
+        token.value = eol + "\n"
+    else:
+        items[key][pos] = None
+    taken = copy.copy(token)
+    taken.value = below
+    return taken
+
+
+def _put_before(entries, token) -> None:
+    """Append `token`'s lines to the comments above the first item of a list."""
+    if token is None:
+        return
+    if entries.ca.comment and entries.ca.comment[1]:
+        entries.ca.comment[1].append(token)
+    else:
+        entries.ca.comment = [None, [token]]
 
 
 def _entry_where(section: str, index: int, exc: KaplaneError) -> KaplaneError:
@@ -144,9 +279,9 @@ class CatalogEditor:
     """A loaded catalogue, its edit history and its file: the TUI's catalogue session."""
 
     def __init__(self, doc: Mapping[str, Any], catalog: Catalog, path: Path | None,
-                 header: str = "", digest: str | None = None):
+                 text: str, digest: str | None = None):
         self.path = path
-        self.header = header
+        self._text = text  # the file as loaded: saves replay the edits on it
         self._digest = digest
         self._states = [_State(doc, catalog)]
         self._edits: list[Edit] = []
@@ -160,7 +295,7 @@ class CatalogEditor:
         text = read_text(path)
         doc = load_yaml(path)
         catalog = catalog_from_document(doc, str(path), path.stem)
-        return cls(doc, catalog, path, header_comments(text), file_digest(path))
+        return cls(doc, catalog, path, text, file_digest(path))
 
     @property
     def catalog(self) -> Catalog:
@@ -242,10 +377,26 @@ class CatalogEditor:
             raise SaveConflict(target)
         if not force and not same and target.exists():
             raise SaveConflict(target)
-        text = dump_document(self.doc, self.header)
-        atomic_write(target, text)
+        atomic_write(target, self.text())
         self.path, self._digest, self._saved_at = target, file_digest(target), self._at
         return target
+
+    def text(self) -> str:
+        """The YAML a save writes: the loaded text with the edits replayed on it (the text
+        itself when they cancel out), checked to load as the edited catalogue."""
+        if self.doc == self._states[0].doc:
+            return self._text
+        text = rewrite(self._text, self.history)
+        try:
+            again = catalog_from_document(yaml.safe_load(text), self._origin())
+        except (KaplaneError, yaml.YAMLError) as exc:
+            again = exc
+        if not isinstance(again, Catalog) or (again.pds, again.transmissions) != (
+                self.catalog.pds, self.catalog.transmissions):
+            raise KaplaneError(self._origin(), None, "edits that read back as typed when saved",
+                               f"a text that does not ({again})" if isinstance(again, Exception)
+                               else "a text that loads as another catalogue")
+        return text
 
     def _origin(self) -> str:
         return str(self.path) if self.path is not None else "<catalogue>"

@@ -28,9 +28,15 @@ def read_text(path: Path) -> str:
         raise KaplaneError(str(path), f"byte {exc.start}", "UTF-8 text", "undecodable bytes") from exc
 
 
+#: PyYAML's safe loader, in C when libyaml is there (a 10,000-entry catalogue parses ~8x faster);
+#: both build only plain data, nothing in a document is evaluated.
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 #: Most nodes a YAML document may expand to (aliases counted at every use): far above any real
 #: catalogue, far below an alias bomb ("billion laughs").
 MAX_YAML_NODES = 2_000_000
+#: Deepest nesting of lists and mappings a document may have (a catalogue has 4 levels; the C
+#: loader builds deeper ones without the Python recursion that used to stop them).
+MAX_YAML_DEPTH = 100
 
 
 def load_yaml(path: Path) -> Any:
@@ -41,7 +47,7 @@ def load_yaml(path: Path) -> Any:
     """
     text = read_text(path)
     try:
-        doc = yaml.safe_load(text)
+        doc = yaml.load(text, Loader=SAFE_LOADER)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else None
@@ -57,7 +63,8 @@ def load_yaml(path: Path) -> Any:
 
 
 def _check_expansion(path: Path, doc: dict | list) -> None:
-    """Refuse self-references, and documents whose aliases expand past `MAX_YAML_NODES`.
+    """Refuse self-references, nesting past `MAX_YAML_DEPTH`, and documents whose aliases
+    expand past `MAX_YAML_NODES`.
 
     The expanded size of every distinct container is computed once (depth first, without
     recursion), so an alias bomb is measured without being walked.
@@ -80,6 +87,8 @@ def _check_expansion(path: Path, doc: dict | list) -> None:
             raise KaplaneError(str(path), None, "a YAML document without self-references",
                                "an alias inside its own anchor")
         elif key not in sizes:
+            if len(ancestors) >= MAX_YAML_DEPTH:
+                raise KaplaneError(str(path), None, "YAML nested to a sane depth", "too deep")
             ancestors.add(key)
             stack.append((node, True))
             stack.extend((c, False) for c in children if isinstance(c, (dict, list)))

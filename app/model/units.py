@@ -125,7 +125,27 @@ def _parse(text: str, kind: str, source: str, where: str) -> float:
 
 def _in_si(number: float, unit_text: str, kind: str, source: str, where: str, found: str) -> float:
     """`number` in `unit_text` converted to the SI unit of `kind`; `found` is what an error
-    quotes (the user's whole value)."""
+    quotes (the user's whole value). A unit met before is not parsed again (`_factor`)."""
+    factor = _factor(unit_text, kind)
+    if factor is not None:
+        return float(number * factor)
+    return _converted(number, unit_text, kind, source, where, found)
+
+
+@lru_cache(maxsize=1024)
+def _factor(unit_text: str, kind: str) -> float | None:
+    """The SI factor of a valid unit of `kind` (None for an invalid one, which `_converted`
+    then reports): pint converts a multiplicative unit as value × this same factor, so a
+    catalogue of 10,000 entries in a handful of units parses each unit once."""
+    try:
+        return _converted(1.0, unit_text, kind, "", "", "")
+    except KaplaneError:
+        return None
+
+
+def _converted(number: float, unit_text: str, kind: str, source: str, where: str,
+               found: str) -> float:
+    """`_in_si` through pint itself, with every check and its error message."""
     import pint
 
     unit, example = KINDS[kind]

@@ -70,14 +70,13 @@ def report_inputs(session):
     with the hash of the text it would save."""
     import hashlib
 
-    from app.model.catalog_edit import dump_document
     from app.model.inputs import InputFile, input_files
 
     editor = session.editor
     files = input_files(session.variant.path, editor.path)
     if not editor.dirty:
         return files
-    text = dump_document(editor.doc, editor.header).encode("utf-8")
+    text = editor.text().encode("utf-8")
     return tuple(f if f.role != "catalogue" else
                  InputFile("catalogue (with unsaved edits made in kaplane)", f.path,
                            hashlib.sha256(text).hexdigest()) for f in files)

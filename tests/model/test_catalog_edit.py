@@ -1,13 +1,17 @@
 """Catalogue edits: values change as the loader reads them, undo/redo restore them, saves round-trip."""
 
+import difflib
 import shutil
+import stat
+from pathlib import Path
 
 import pytest
+import yaml
 
 from app import PROJECT_ROOT
-from app.model.catalog import load_catalog
+from app.model.catalog import catalog_from_document, load_catalog
 from app.model.catalog_edit import (AddEntry, CatalogEditor, DeleteEntry, SaveConflict, SetField,
-                                    parse_cell)
+                                    parse_cell, rewrite)
 from app.model.errors import KaplaneError
 
 PAPER = PROJECT_ROOT / "catalogs" / "paper.yaml"
@@ -73,7 +77,7 @@ def test_save_round_trips_units_comments_and_values(editor):
     path = editor.save()
     text = path.read_text()
     assert text.startswith("# The paper's candidates")
-    assert 'omega_max: 6000 rpm' in text and 'J_m: 2.30e-6 kg*m**2' in text
+    assert 'omega_max: "6000 rpm"' in text and 'J_m: "2.30e-6 kg*m**2"' in text
     again = load_catalog(path)
     assert again.transmissions[0].ratio == 3.5
     assert again.pds[4].omega_max == pytest.approx(6000 * 2 * 3.141592653589793 / 60)
@@ -92,3 +96,144 @@ def test_save_refuses_a_file_changed_on_disk(editor):
 def test_parse_cell_reads_like_yaml():
     assert parse_cell("3") == 3 and parse_cell("0.9") == 0.9
     assert parse_cell(" 6000 rpm ") == "6000 rpm" and parse_cell("") is None
+
+
+# Round-trip saves: every catalogue kaplane ships or tests with, and a heavily commented one.
+def _catalogues() -> list[Path]:
+    found = [*(PROJECT_ROOT / "catalogs").rglob("*.yaml"), *(PROJECT_ROOT / "tests" / "data").glob("*.yaml")]
+    return sorted(p for p in found if "\npds:" in p.read_text(encoding="utf-8"))
+
+
+CATALOGUES = _catalogues()
+COMMENTED = PROJECT_ROOT / "tests" / "data" / "model_catalog_commented.yaml"
+
+
+def _items(lines: list[str]) -> int:
+    """How many list items start at the outermost indentation of `lines` (1 for one entry)."""
+    body = [line for line in lines if line.strip() and not line.lstrip().startswith("#")]
+    indent = min(len(line) - len(line.lstrip()) for line in body)
+    return sum(line[indent:].startswith("- ") for line in body
+               if len(line) - len(line.lstrip()) == indent)
+
+
+def _same(a, b) -> bool:
+    return (a.pds, a.transmissions) == (b.pds, b.transmissions)
+
+
+def _changes(before: str, after: str) -> tuple[list[str], list[str], int]:
+    """Lines removed, lines added, and the number of separate places they are at."""
+    ops = [op for op in difflib.SequenceMatcher(None, before.splitlines(), after.splitlines(),
+                                                autojunk=False).get_opcodes() if op[0] != "equal"]
+    old, new = before.splitlines(), after.splitlines()
+    return ([line for _, i1, i2, _, _ in ops for line in old[i1:i2]],
+            [line for _, _, _, j1, j2 in ops for line in new[j1:j2]], len(ops))
+
+
+def test_the_shipped_and_test_catalogues_are_all_checked():
+    names = {p.name for p in CATALOGUES}
+    assert {"paper.yaml", "datasheets.yaml", "model_catalog_small.yaml",
+            "model_catalog_commented.yaml"} <= names
+
+
+@pytest.mark.parametrize("path", CATALOGUES, ids=lambda p: p.name)
+def test_a_round_trip_with_no_edit_is_byte_identical(path):
+    text = path.read_text(encoding="utf-8")
+    assert rewrite(text, ()) == text
+
+
+@pytest.mark.parametrize("path", CATALOGUES, ids=lambda p: p.name)
+def test_save_as_with_no_edit_writes_the_same_bytes_and_an_edit_then_undo_too(tmp_path, path):
+    editor = CatalogEditor.load(path)
+    assert editor.save(tmp_path / "as.yaml").read_bytes() == path.read_bytes()
+    editor.apply(SetField("pds", 0, "name", "changed"))
+    editor.undo()
+    assert editor.save(tmp_path / "as.yaml", force=True).read_bytes() == path.read_bytes()
+
+
+def _positions(n: int) -> list[int]:
+    """The first and the last entry: between them every path of an edit (a delete of the first
+    entry, inserts after the first and at the end); only the last one in a long catalogue,
+    whose round trip takes a second or two."""
+    return sorted({0, n - 1}) if n < 50 else [n - 1]
+
+
+def _saved(editor: CatalogEditor) -> tuple[str, object]:
+    """The text a save writes, and the catalogue it loads as."""
+    text = editor.text()
+    return text, catalog_from_document(yaml.safe_load(text), "saved.yaml")
+
+
+@pytest.mark.parametrize("path", CATALOGUES, ids=lambda p: p.name)
+def test_one_edited_value_changes_exactly_its_line(path):
+    editor = CatalogEditor.load(path)
+    text = path.read_text(encoding="utf-8")
+    for section, field, value, check in (
+            ("pds", "tau_max", "123 N*m", lambda c, i: c.pds[i].tau_max == 123),
+            ("transmissions", "ratio", 17, lambda c, i: c.transmissions[i].ratio == 17)):
+        for i in _positions(len(editor.doc[section])):
+            editor.apply(SetField(section, i, field, value))
+            out, saved = _saved(editor)
+            removed, added, places = _changes(text, out)
+            assert len(removed) == len(added) == places == 1, (section, i, removed, added)
+            assert str(value) in added[0] and field in added[0]
+            assert check(saved, i) and _same(saved, editor.catalog)
+            editor.undo()
+
+
+@pytest.mark.parametrize("path", CATALOGUES, ids=lambda p: p.name)
+def test_an_added_or_removed_entry_changes_only_its_own_lines(path):
+    editor = CatalogEditor.load(path)
+    text = path.read_text(encoding="utf-8")
+    for section in ("pds", "transmissions"):
+        n = len(editor.doc[section])
+        for i in _positions(n):
+            copy = editor.duplicate(section, i)
+            editor.apply(copy)
+            out, saved = _saved(editor)
+            removed, added, places = _changes(text, out)
+            assert not removed and places == 1, (section, i, removed)
+            assert _items(added) == 1 and any(copy.entry["id"] in line for line in added)
+            assert _same(saved, editor.catalog)
+            editor.undo()
+            if n > 1:
+                editor.apply(DeleteEntry(section, i))
+                out, saved = _saved(editor)
+                removed, added, places = _changes(text, out)
+                assert not added and places == 1, (section, i, added)
+                assert _items(removed) == 1
+                assert all(not line.lstrip().startswith("#") for line in removed), removed
+                assert _same(saved, editor.catalog)
+                editor.undo()
+
+
+def test_comments_and_styles_stay_on_the_commented_catalogue(tmp_path):
+    text = COMMENTED.read_text(encoding="utf-8")
+    edits = [SetField("pds", 0, "omega_max", "5000 rpm"), SetField("pds", 0, "tau_rated", 0.9),
+             SetField("pds", 1, "source", None), SetField("pds", 1, "voltage", "yes V"),
+             SetField("transmissions", 1, "fits", ["60", "80"])]
+    removed, added, places = _changes(text, rewrite(text, edits))
+    assert removed == ["    tau_rated: 0.80          # N*m, printed with two decimals",
+                       "    omega_max: '6000 rpm'", "    source: invented   # nothing real"]
+    assert added == ["    tau_rated: 0.9           # N*m, printed with two decimals",
+                     "    omega_max: '5000 rpm'", "    voltage: yes V", '      - "80"']
+    assert places == 4
+
+
+def test_a_value_pyyaml_would_misread_is_quoted(tmp_path):
+    path = tmp_path / "c.yaml"
+    shutil.copy(COMMENTED, path)
+    editor = CatalogEditor.load(path)
+    editor.apply(SetField("pds", 1, "name", "yes"))     # YAML 1.1 reads a plain yes as true
+    editor.apply(SetField("pds", 1, "frame", "0o17"))
+    saved = load_catalog(editor.save())
+    assert saved.pds[1].name == "yes" and saved.pds[1].frame == "0o17"
+
+
+def test_a_save_keeps_the_files_mode(tmp_path):
+    path = tmp_path / "c.yaml"
+    shutil.copy(COMMENTED, path)
+    path.chmod(0o640)
+    editor = CatalogEditor.load(path)
+    editor.apply(SetField("pds", 0, "price", 420))
+    editor.save()
+    assert stat.S_IMODE(path.stat().st_mode) == 0o640 and "price: 420" in path.read_text()
