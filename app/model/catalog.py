@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from app.model.errors import KaplaneError, article, shorten
+from app.model.errors import KaplaneError, article, plain_text, shorten
 from app.model.files import load_yaml
 from app.model.units import to_si
 
@@ -151,12 +151,18 @@ class _Entry:
 
 
 def _text(origin: str, where: str, value: Any) -> str | None:
-    """A scalar as text: YAML may read `id: 750` as a number, but never a list or a mapping."""
+    """A scalar as text: YAML may read `id: 750` as a number, but never a list or a mapping;
+    control characters (terminal escapes) are refused, line breaks allowed in `MULTILINE` fields."""
     if value is None:
         return None
     if isinstance(value, (dict, list, bool)):
         raise KaplaneError(origin, where, "a text", shorten(value))
-    return str(value)
+    return plain_text(origin, where, str(value), where.rpartition(".")[2] in MULTILINE)
+
+
+#: Text fields that may hold line breaks and tabs.
+MULTILINE = ("notes", "source", "description")
+
 
 
 def _curve(origin: str, where: str, curve: Any) -> tuple[tuple[float, float], ...] | None:

@@ -19,7 +19,7 @@ from typing import Any, Mapping
 import numpy as np
 import yaml
 
-from app.model.errors import KaplaneError, shorten
+from app.model.errors import KaplaneError, plain_text, shorten
 from app.model.fast_csv import read_plain_table
 from app.model.files import atomic_write, load_yaml, read_text
 
@@ -365,7 +365,7 @@ def _load_manifest(path: Path) -> LoadCycle:
         value = doc.get(key)
         if isinstance(value, (dict, list, bool)):
             raise KaplaneError(origin, key, "a text", shorten(value))
-        texts[key] = "" if value is None else str(value)
+        texts[key] = "" if value is None else plain_text(origin, key, str(value), key != "name")
     csv_path = path.parent / data
     if Path(data).is_absolute() or not csv_path.resolve().is_relative_to(path.parent.resolve()):
         raise KaplaneError(origin, "data", "the name of a CSV file in the manifest's own folder "

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import reprlib
+import unicodedata
 
 
 class KaplaneError(Exception):
@@ -45,12 +46,30 @@ def shorten(value: object, limit: int = 60) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+#: Unicode categories that can drive a terminal or reorder a line: controls (ESC, newline),
+#: format characters (bidi overrides) and line or paragraph separators.
+CONTROL_CATEGORIES = ("Cc", "Cf", "Zl", "Zp")
+
+
+def is_control(char: str) -> bool:
+    """Whether `char` is a control, format or separator character (see `CONTROL_CATEGORIES`)."""
+    return unicodedata.category(char) in CONTROL_CATEGORIES
+
+
+def plain_text(source: str, where: str, text: str, lines: bool = False) -> str:
+    """`text` when it holds no control character (line breaks and tabs allowed with `lines`)."""
+    if any(is_control(c) and not (lines and c in "\n\t") for c in text):
+        raise KaplaneError(source, where, "a text without control characters (terminal escape "
+                           "sequences)" + (", line breaks aside" if lines else ""), shorten(text))
+    return text
+
+
 def printable(text: str) -> str:
     """`text` with control characters (terminal escape sequences, newlines) shown as escapes, so
     that user data printed to a terminal cannot drive it."""
     if text.isprintable():
         return text
-    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
+    return "".join(c.encode("unicode_escape").decode("ascii") if is_control(c) else c
                    for c in text)
 
 

@@ -44,3 +44,10 @@ def refused(result: subprocess.CompletedProcess, *words: str) -> str:
     for word in words:
         assert word in lines[0], (word, lines[0])
     return lines[0]
+
+
+def no_controls(text: str) -> bool:
+    """Whether `text` is safe on a terminal: no control, format or separator character."""
+    from app.model.errors import is_control
+
+    return not any(is_control(c) for c in text)

@@ -162,8 +162,9 @@ def test_catalogue_id_of_10000_characters_does_not_hang(files):
 
 
 def test_terminal_escape_sequences_in_ids(files):
-    out = succeeded(kaplane("size", "--catalog", files["escape-id"]))
-    assert "PDS\\x1b[2J1" in out  # shown escaped; succeeded() checks no ESC reached the output
+    """Refused at load, and shown escaped in the one error line (no ESC reaches the terminal)."""
+    refused(kaplane("size", "--catalog", files["escape-id"]), "pds[0].id",
+            "without control characters", "PDS\\x1b[2J1")
 
 
 def test_catalogue_overflow_is_refused_not_null(files):

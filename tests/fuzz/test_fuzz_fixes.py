@@ -8,6 +8,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from fuzz_run import no_controls
+
 from app import PROJECT_ROOT
 from app.diagnose.study import load_study
 from app.engine.study import first_rejection, size_study
@@ -63,7 +65,26 @@ def test_study_file_with_a_list_as_effect(tmp_path):
 def test_control_characters_are_escaped_in_error_lines():
     assert printable("PDS\x1b[2J1\n") == "PDS\\x1b[2J1\\n" and printable("ω ok") == "ω ok"
     exc = KaplaneError("cat.yaml", "pds[0].id", "an id", '"\x1b]0;title\x07"')
-    assert str(exc).isprintable() and "\\x1b]0;title\\x07" in str(exc)
+    assert no_controls(str(exc)) and "\\x1b]0;title\\x07" in str(exc)
+
+
+def test_size_tables_show_user_text_plain_and_short():
+    from app.commands.size_tables import MAX_SHOWN, markup, plain_text
+
+    long = plain_text("P" * 10_000)
+    assert len(long.plain) == MAX_SHOWN and long.plain.endswith("…") and not long.spans
+    assert plain_text("a\x1b[2Jb").plain == "a\\x1b[2Jb"
+    assert markup("[red]x") == "\\[red]x"  # rich markup in a name is text, not a style
+
+
+def test_control_characters_in_catalogue_and_manifest_texts(tmp_path):
+    small = (PROJECT_ROOT / "tests" / "data" / "model_catalog_small.yaml").read_text("utf-8")
+    (tmp_path / "c.yaml").write_text(small.replace("id: M1", 'id: "M\\e[2J1"'), "utf-8")
+    (tmp_path / "m.yaml").write_text('name: "a\\x07"\ndata: c.csv\n')
+    with pytest.raises(KaplaneError, match=r"pds\[0\]\.id: expected a text without control"):
+        load_catalog(tmp_path / "c.yaml")
+    with pytest.raises(KaplaneError, match=r"m.yaml: name: expected a text without control"):
+        load_cycle(tmp_path / "m.yaml")
 
 
 T = np.linspace(0.0, 0.3, 4)
@@ -81,4 +102,4 @@ T = np.linspace(0.0, 0.3, 4)
 def test_degenerate_cycle_values(columns, words):
     with pytest.raises(KaplaneError) as info:
         build_cycle("c", T, columns, origin="c.csv", lines=np.arange(1, 5))
-    assert words in str(info.value) and str(info.value).isprintable()
+    assert words in str(info.value) and no_controls(str(info.value))

@@ -15,6 +15,8 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from fuzz_run import no_controls
+
 from app.engine.study import size_study
 from app.engine.timedomain import pair_trace
 from app.model.catalog import MAGNITUDES, load_catalog
@@ -37,7 +39,7 @@ pytestmark = pytest.mark.filterwarnings("error")  # a RuntimeWarning fails the p
 def one_line_error(exc: KaplaneError, path: Path) -> str:
     text = str(exc)
     assert path.name in text, text
-    assert text.isprintable(), repr(text)
+    assert no_controls(text), repr(text)
     return text
 
 
@@ -170,7 +172,7 @@ def test_import_maps_refuse_or_import_a_bounded_cycle(folder, time, axes, period
         mapping = import_map_from_document(doc, "map.yaml")
         cycle = import_cycle(export, mapping)
     except KaplaneError as exc:
-        assert str(exc).startswith(("map.yaml", str(export))) and str(exc).isprintable(), str(exc)
+        assert str(exc).startswith(("map.yaml", str(export))) and no_controls(str(exc)), str(exc)
         return
     assert 4 <= cycle.t.size <= 2_000_000
     assert all(not a.name.startswith(("=", "+", "-", "@")) for a in cycle.axes)

@@ -12,6 +12,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from fuzz_run import no_controls
+
 from app.cli import build_parser
 from app.commands.common import check_range, trace_reading
 from app.commands.report import parse_selection
@@ -43,7 +45,7 @@ def test_resample_rates_are_finite_positive_hz(value):
     try:
         rate = resample_rate(value, "map.yaml", "resample")
     except KaplaneError as exc:
-        assert str(exc).startswith("map.yaml: resample: expected") and str(exc).isprintable()
+        assert str(exc).startswith("map.yaml: resample: expected") and no_controls(str(exc))
         return
     assert math.isfinite(rate) and rate > 0
     if isinstance(value, (int, float)) and not isinstance(value, bool):
@@ -59,7 +61,7 @@ def test_column_and_selection_options(text):
         try:
             parse(text)
         except KaplaneError as exc:
-            assert str(exc).isprintable() and "expected" in str(exc)
+            assert no_controls(str(exc)) and "expected" in str(exc)
 
 
 @OPTIONS
