@@ -42,6 +42,14 @@ def add_parser(sub) -> None:
                    help="cycle time at which the recording starts, s (default 0.003)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--angle", action="store_true", help="also write <axis>.theta_m")
+    p.add_argument("--jitter", type=float, default=0.0,
+                   help="time stamps moved by up to ± half this share of a step (0 … 1)")
+    p.add_argument("--dropped", type=float, default=0.0,
+                   help="share of samples dropped at random (0 … 0.5)")
+    p.add_argument("--noise-rho", type=float, default=0.0,
+                   help="lag-1 correlation of the torque noise, AR(1) of the same σ (0 … 0.99)")
+    p.add_argument("--period-error", type=float, default=0.0,
+                   help="the machine's period longer than the cycle's by this share (±0.01)")
     p.add_argument("-o", "--output", type=Path, required=True, metavar="PATH", help="CSV to write")
     p.set_defaults(run=run)
 
@@ -84,6 +92,10 @@ def check_options(args: argparse.Namespace, period: float) -> None:
         check_range(value, option, 0.0, 1.0, "a share")
     check_range(args.quantum, "--quantum", 0.0, 1e9, "a torque quantum in N*m")
     check_range(args.offset, "--offset", -1e9, 1e9, "a time in s")
+    check_range(args.jitter, "--jitter", 0.0, 1.0, "a share of the sample step")
+    check_range(args.dropped, "--dropped", 0.0, 0.5, "a share of the samples")
+    check_range(args.noise_rho, "--noise-rho", 0.0, 0.99, "a lag-1 correlation")
+    check_range(args.period_error, "--period-error", -0.01, 0.01, "a relative period error")
     samples = args.periods * period * args.rate
     if samples > MAX_SAMPLES:
         raise KaplaneError("--periods/--rate", None, f"at most {MAX_SAMPLES:,} samples",
@@ -114,7 +126,8 @@ def run(args: argparse.Namespace) -> int:
                                    ", ".join(cycle.axis_names) + ")", f'"{name}"')
     check_options(args, cycle.period)
     settings = SynthSettings(args.periods, args.rate, args.noise, args.quantum, args.speed_noise,
-                             args.offset, args.seed, args.angle)
+                             args.offset, args.seed, args.angle, args.jitter, args.dropped,
+                             args.noise_rho, args.period_error)
     trace = synthesize(cycle, pds, tr, hidden, settings, mode=args.efficiency_mode)
     header = (f"kaplane synth: cycle {cycle.name}, {pds.id} + {tr.id}, {args.periods} periods at "
               f"{args.rate:g} Hz, noise {args.noise:g} of rated torque, quantum {args.quantum:g} "

@@ -27,7 +27,7 @@ from app.diagnose.signals import CycleSignals, Signals, read_uniform
 #: has no smoothing speed (Stribeck friction), and by default in the synthesiser.
 SIGN_SMOOTHING = 0.01
 #: Coulomb friction's smoothing speed ω_ε is fitted within these shares of the peak speed.
-SMOOTHING_SPAN = (0.002, 0.2)
+SMOOTHING_SPAN = (1e-4, 0.2)
 #: The highest cogging order searched.
 ORDER_MAX = 120
 #: Cogging is searched only at orders whose period the motor angle crosses this many times.
@@ -216,7 +216,7 @@ class Coulomb(Sided):
         return (ParamSpec("F_c", "N*m", f"friction torque at the {self.shaft()}",
                           "0 … τ_max of the PDS (referred to that shaft)"),
                 ParamSpec("omega_e", "rad/s", "smoothing speed of the reversal, "
-                          "F_c tanh(ω/ω_ε)", "0.2 … 20 % of the peak speed"),
+                          "F_c tanh(ω/ω_ε)", "0.01 … 20 % of the peak speed"),
                 self.derived_spec("N*m"))
 
     def nl_bounds(self, sig):
@@ -228,7 +228,7 @@ class Coulomb(Sided):
 
     def nl_grid(self, sig, residual):
         lo, hi = self.nl_bounds(sig)["omega_e"]
-        return [{"omega_e": float(w)} for w in np.geomspace(lo, hi, 7)]
+        return [{"omega_e": float(w)} for w in np.geomspace(lo, hi, 12)]
 
     def shape(self, sig, nl):
         return np.tanh(self.speed(sig) / nl["omega_e"])[:, None]

@@ -5,6 +5,7 @@ projection, and Gauss-Newton refinement on every sample.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
@@ -74,6 +75,38 @@ class AxisProblem:
         self._signals: dict[float, Signals] = {}
         self.noise = noise_level(y, u, source.grid.period)
         self._subset: np.ndarray | None = None
+
+    def with_source(self, source: CycleSignals) -> "AxisProblem":
+        """The same measurement against other model signals (noise level and folds kept)."""
+        other = copy.copy(self)
+        other.source, other._signals = source, {}
+        return other
+
+    def flowing(self, terms: Sequence[Term], rounds: int = 2) -> tuple["AxisProblem", Fit]:
+        """The fit of `terms` with the power flow of the load torque they find (E2): where the
+        model's own load is small, a load-side torque turns the flow, and with it the efficiency
+        every load torque passes through; refitted on signals whose flow follows τ_l + Δτ_l."""
+        problem, fit = self, self.fit(terms)
+        for _ in range(rounds):
+            extra = problem.load_torque(fit)
+            if extra is None:
+                break
+            problem = self.with_source(self.source.with_load(self.source.closed(extra)))
+            fit = problem.fit(terms)
+        return problem, fit
+
+    def load_torque(self, fit: Fit) -> np.ndarray | None:
+        """The fit's load-side torques at the load shaft, on the cycle's open grid (None: none)."""
+        grid = self.source.grid.x
+        sig = self.source.at(grid, grid)
+        total = None
+        for ti, (e, nl) in enumerate(fit.terms):
+            if e.shift or e.side != "load" or not e.torque:
+                continue
+            x = e.columns(sig, nl)[:, fit.kept[ti]]
+            torque = self.source.ratio * apply(x, fit.q[fit.slices[ti]]) / sig.factor
+            total = torque if total is None else total + torque
+        return total
 
     def signals(self, d: float = 0.0) -> Signals:
         """The model's signals with the torque lagging the motion by d trace seconds."""

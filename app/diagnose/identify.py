@@ -254,17 +254,19 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
         placements_of.update(placed)
         fit = problem.fit(terms)
         ladder[-1] = step(ladder[-1].label, fit, problem)
-    current = fit
-    added_fits = tuple(FittedEffect(e.id, placements_of[e.id], problem.params(current, i),
-                                    problem.contribution(current, i))
+    flow, current = problem.flowing(terms)
+    added_fits = tuple(FittedEffect(e.id, placements_of[e.id], flow.params(current, i),
+                                    flow.contribution(current, i))
                        for i, (e, _) in enumerate(terms))
+    if terms:
+        ladder[-1] = step(ladder[-1].label, current, problem)
     done = {e.id for e, _ in terms} | {name.partition("@")[0] for name in exclude}
     pool = [k for k in KINDS if k not in done and KINDS[k]().available(current.sig)]
     first: dict[str, Candidate] = {}
     chosen: dict[str, Candidate] = {}
     selected_terms: list[Term] = []
     ambiguous: list[Ambiguity] = []
-    work_terms, work = list(terms), current
+    work_terms, work = list(terms), (problem.fit(terms) if terms else current)
     first_round = True
     while pool:
         if not first_round and len(pool) > LATER_ROUND_FITS:
@@ -339,16 +341,18 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
         work = best.fit
         pool = [k for k in pool if k != best.kind]
     selected = tuple(e.id for e, _ in selected_terms)
+    placed = {}
     if len(work_terms) > 1:
         work_terms, placed = settle(problem, work_terms, set(selected))
         by_kind = {e.id: (e, nl) for e, nl in work_terms}
         selected_terms = [by_kind[k] for k in selected]
-        work = problem.fit(work_terms)
+    if work_terms:
+        flow, work = problem.flowing(work_terms)
         index = {e.id: i for i, (e, _) in enumerate(work_terms)}
-        chosen = {k: replace(c, params=problem.params(work, index[k]),
+        chosen = {k: replace(c, params=flow.params(work, index[k]),
                              placement=placed.get(k, c.placement)) for k, c in chosen.items()}
     for k in range(len(selected_terms)):
-        fit = problem.fit(terms + selected_terms[: k + 1])
+        _, fit = problem.flowing(terms + selected_terms[: k + 1])
         ladder.append(step(f"+ {selected[k]}", fit, problem))
     candidates = [chosen[k] for k in selected] + [c for k, c in first.items() if k not in chosen]
     final = structure_test(work.residual, problem.u, problem.source.grid.period, sigma)

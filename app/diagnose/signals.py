@@ -7,7 +7,7 @@ c(t) of the pair's power flow, E2, through which every load-side torque reaches 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -15,6 +15,10 @@ from app.engine.timedomain import Coupling, EfficiencyMode, efficiency_factor, p
 from app.model.catalog import Pds, Transmission
 from app.model.cycle import AxisCycle
 from app.model.measurement import PeriodicGrid
+
+
+#: How near a row (share of a row step) a sample takes that row's power flow when it is at rest.
+AT_ROW = 0.05
 
 
 @dataclass(frozen=True)
@@ -52,28 +56,34 @@ class CycleSignals:
     kept on the cycle's grid and read at any cycle times (one period repeats)."""
 
     def __init__(self, axis: AxisCycle, grid: PeriodicGrid, pds: Pds, transmission: Transmission,
-                 mode: EfficiencyMode = "power-flow"):
-        trace = pair_trace(axis, pds, transmission, mode=mode)
+                 mode: EfficiencyMode = "power-flow", extra_load: np.ndarray | None = None):
+        """`extra_load` (N·m at the load shaft, on the cycle's rows) is a load-side torque the
+        model has found: the power flow follows τ_l + extra_load, and τ_model is the engine's τ_m
+        of that load less the extra's own share c Δτ_l / i, which the effects' columns add back."""
+        self.args = (axis, grid, pds, transmission, mode)
+        loaded = axis if extra_load is None else replace(axis, tau=axis.tau + extra_load)
+        trace = pair_trace(loaded, pds, transmission, mode=mode)
         i = transmission.ratio
-        # The engine's rule for motoring vs braking samples: a probe coupling whose factor is 2
-        # while the motor drives the load and 1 while the load drives the motor.
-        motoring = efficiency_factor(axis, Coupling(i, 0.0, 0.5, 1.0), mode) > 1.5
+        factor = efficiency_factor(loaded, Coupling.of(transmission), mode)
         self.grid = grid
         self.mode = mode
         self.ratio = i
         self.eta = transmission.efficiency
         self.eta_r = transmission.eta_r  # (in the paper mode nothing brakes: its column is 0)
         o = grid.open
-        self.omega_m, self.alpha_m, self.tau_m = o(trace.omega_m), o(trace.alpha_m), o(trace.tau_m)
-        self.motoring = o(motoring)
-        self.load_motoring = o(np.where(motoring, axis.tau, 0.0) / i)
-        self.load_braking = o(np.where(motoring, 0.0, axis.tau) / i)
-        self.factor = o(efficiency_factor(axis, Coupling.of(transmission), mode))
+        self.omega_m, self.alpha_m = o(trace.omega_m), o(trace.alpha_m)
+        # τ_m = c τ_l / i + the rest (inertia), with c decided at each sample by the sign of the
+        # power τ_l ω_l there (E2), as the engine decides it at each row: the flow turns between
+        # rows, where the interpolated power crosses zero, not at the nearer row
+        self.load = o(axis.tau) / i
+        self.flow_torque, self.omega_l = o(loaded.tau), o(axis.omega)
+        self.rest = o(trace.tau_m - factor * loaded.tau / i)
+        self.factor = o(factor)
+        self.tau_m = self.factor * self.load + self.rest
         payload = axis.extras.get("dtau_dpayload")
-        self.payload = None if payload is None else self.factor * o(payload) / i
+        self.payload = None if payload is None else o(payload) / i
         static = axis.tau_static
-        self.static = (None if static is None or np.ptp(static) == 0
-                       else self.factor * o(static) / i)
+        self.static = None if static is None or np.ptp(static) == 0 else o(static) / i
         x = grid.x
         steps = 0.5 * (self.omega_m[1:] + self.omega_m[:-1]) * np.diff(x)
         self.theta = np.concatenate(([0.0], np.cumsum(steps)))
@@ -88,6 +98,15 @@ class CycleSignals:
         self.j_ref = pds.j_m + transmission.j_t + j_load
         self._filtered: dict[tuple[float, float], np.ndarray] = {}
         self._spectra: dict[int, np.ndarray] = {}
+
+    def with_load(self, extra_load: np.ndarray) -> "CycleSignals":
+        """The same pair with a found load-side torque in the power flow (see __init__)."""
+        return CycleSignals(*self.args, extra_load=extra_load)
+
+    def closed(self, values: np.ndarray) -> np.ndarray:
+        """Values on the open grid, on the cycle's rows (the closing row repeats the first)."""
+        rows = self.args[0].tau.size
+        return np.concatenate((values, values[: rows - values.size]))
 
     @property
     def sides_differ(self) -> bool:
@@ -112,11 +131,22 @@ class CycleSignals:
             theta = theta + k * self.theta_period
         else:
             theta = theta_measured
-        # the factor switches between two values: read it at the nearer grid point, not blended
-        factor = np.where(w < 0.5, self.factor[j], self.factor[j1])
+        load = read(self.load)
+        motoring = np.ones(u.shape, dtype=bool)
+        if self.mode == "power-flow":
+            # a sample within `AT_ROW` of a row step from a row of zero power (at rest) takes that
+            # row's flow (motoring, as the engine has it there), so that a sample on such a row
+            # keeps it when the alignment moves it by a hair
+            power = self.flow_torque * self.omega_l
+            zero = np.abs(power) <= 1e-9 * max(float(np.max(np.abs(power))), 1e-300)
+            at_rest = (zero[j] & (w < AT_ROW)) | (zero[j1] & (w > 1 - AT_ROW))
+            motoring = (read(self.flow_torque) * read(self.omega_l) >= 0) | at_rest
+        factor = np.where(motoring, 1.0 / self.eta, self.eta_r)
+        payload, static = read(self.payload), read(self.static)
         return Signals(u, u if t is None else t, read(self.omega_m), read(self.alpha_m), theta,
-                       read(self.tau_m), factor, read(self.load_motoring),
-                       read(self.load_braking), read(self.payload), read(self.static), self)
+                       factor * load + read(self.rest), factor, np.where(motoring, load, 0.0),
+                       np.where(motoring, 0.0, load), None if payload is None else factor * payload,
+                       None if static is None else factor * static, self)
 
     def resonance(self, f: float, zeta: float) -> np.ndarray:
         """(G − 1) α_m on a uniform grid of one period, G(s) = ω_r²/(s² + 2ζω_r s + ω_r²): the

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 import numpy as np
+from scipy.signal import lfilter
 
 from app.diagnose.effects import CycleSignals, effect
 from app.engine.timedomain import EfficiencyMode
@@ -37,7 +38,10 @@ class Hidden:
 @dataclass(frozen=True)
 class SynthSettings:
     """How the trace is recorded: periods, rate (Hz), noise σ as a share of the PDS's rated
-    torque, torque quantum (N·m), speed noise as a share of the peak speed, start offset (s)."""
+    torque, torque quantum (N·m), speed noise as a share of the peak speed, start offset (s);
+    and the realism of a real recording: time stamps jittered by a share of the step and a share
+    of samples dropped, AR(1) noise of that lag-1 correlation (same σ), and the machine's period
+    longer than the cycle's by a relative error."""
 
     periods: int = 10
     rate: float = 4000.0
@@ -47,6 +51,10 @@ class SynthSettings:
     offset: float = 0.003
     seed: int = 0
     with_angle: bool = False
+    jitter: float = 0.0
+    dropped: float = 0.0
+    rho: float = 0.0
+    period_error: float = 0.0
 
 
 def synthesize(cycle: LoadCycle, pds: Pds, transmission: Transmission,
@@ -56,9 +64,9 @@ def synthesize(cycle: LoadCycle, pds: Pds, transmission: Transmission,
     """A measured trace of the pair on the cycle with the hidden effects (see module)."""
     rng = np.random.default_rng(settings.seed)
     grid = PeriodicGrid.of(cycle.t, cycle.period)
-    n = int(round(settings.periods * cycle.period * settings.rate))
-    t = np.arange(n) / settings.rate
-    u = t + settings.offset
+    t = time_stamps(settings, cycle.period * (1.0 + settings.period_error), rng)
+    n = t.size
+    u = t / (1.0 + settings.period_error) + settings.offset
     out = []
     for axis in cycle.axes:
         if axes is not None and axis.name not in axes:
@@ -78,7 +86,7 @@ def synthesize(cycle: LoadCycle, pds: Pds, transmission: Transmission,
             elif h.effect != "delay":
                 e = effect(h.effect)
                 tau = tau + e.contribution(sig, {**e.defaults(source), **h.params})
-        tau = scale * tau + rng.normal(0.0, settings.noise * pds.tau_rated, n)
+        tau = scale * tau + coloured_noise(rng, settings.noise * pds.tau_rated, settings.rho, n)
         if settings.quantum > 0:
             tau = np.round(tau / settings.quantum) * settings.quantum
         omega = motion.omega_m + rng.normal(0.0, settings.speed_noise * source.omega_ref, n)
@@ -88,6 +96,25 @@ def synthesize(cycle: LoadCycle, pds: Pds, transmission: Transmission,
                      for h in hidden) or "no hidden effect"
     return MeasuredTrace(f"synthetic {cycle.name}", t, tuple(out), "kaplane synth",
                          (f"hidden: {note}; seed {settings.seed}",))
+
+
+def time_stamps(settings: SynthSettings, period: float, rng: np.random.Generator) -> np.ndarray:
+    """Sample instants over the periods: a uniform clock, each stamp moved by up to ±jitter/2 of
+    a step (so they stay in order), and a share of them dropped at random."""
+    n = int(round(settings.periods * period * settings.rate))
+    t = (np.arange(n) + settings.jitter * rng.uniform(-0.5, 0.5, n)) / settings.rate
+    if settings.dropped > 0:
+        t = t[rng.uniform(size=n) >= settings.dropped]
+    return t - t[0]
+
+
+def coloured_noise(rng: np.random.Generator, sigma: float, rho: float, n: int) -> np.ndarray:
+    """AR(1) noise e_k = ρ e_(k−1) + √(1 − ρ²) w_k of marginal σ, started in its steady state."""
+    w = rng.normal(0.0, sigma, n)
+    if rho == 0:
+        return w
+    b = np.sqrt(1 - rho ** 2)
+    return lfilter([b], [1, -rho], w, zi=[(1 - b) * w[0]])[0]  # e_0 = w_0
 
 
 def backlash(tau: np.ndarray, sig, j_m: float, gap: float) -> np.ndarray:

@@ -118,6 +118,10 @@ def test_payload_and_static_regressors_equal_the_engine_on_a_changed_load(pair):
     # exact while the extra torque does not flip the power flow anywhere
     flow = lambda c: np.sign(c.axes[0].tau * c.axes[0].omega)  # noqa: E731
     same = (flow(heavier) == flow(cycle)) & (flow(scaled) == flow(cycle))
+    # where ω is zero to the last digit (sin 2πt at t = 1/2), the engine's flow is a coin toss of
+    # rounding; the diagnosis takes such a row as at rest (motoring)
+    power = np.abs(cycle.axes[0].tau * cycle.axes[0].omega)
+    same &= power > 1e-9 * power.max()
     heavier_tau = pair_trace(heavier.axes[0], pds, tr).tau_m
     np.testing.assert_allclose(effect("payload").contribution(sig, {"dm": 0.5})[same],
                                (heavier_tau - base)[same], atol=1e-12)

@@ -107,7 +107,7 @@ def test_synth_then_diagnose_json(tmp_path, capsys):
     assert axis["nothing_missing"] is True and axis["selected"] == []
     assert axis["margins"]["m_tau_rated"]["after"] < axis["margins"]["m_tau_rated"]["before"]
     saved = load_study(tmp_path / "arm.study.yaml")
-    assert added_ids(saved) == {"x": ("viscous",)}
+    assert added_ids(saved) == {"x": ("viscous@motor",)}
     # the files named relative to the study, so the folder can move as a whole
     assert (tmp_path / saved["measured"]).resolve() == trace.resolve()
     assert (tmp_path / saved["catalog"]).resolve() == DEFAULT_CATALOG.resolve()

@@ -1,0 +1,115 @@
+"""The diagnosis on traces it did not make (issue 9): the benchmark's independent generator
+(benchmarks/realistic_traces.py, its own physics: load-side effects in τ_l through the power flow
+of the total load torque) hides one effect at a time, and each case the diagnosis got wrong before
+must come back right: the effect, where it acts, and one verdict the ladder agrees with.
+
+Seeds and sizes here were not used to choose any threshold of the identification.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app import PROJECT_ROOT
+from app.diagnose.study import diagnose
+from app.model.catalog import load_catalog
+from benchmarks.realistic_traces import Hidden, Recording, bench_catalog, machines, record
+
+
+@pytest.fixture(scope="module")
+def bench():
+    catalog = bench_catalog(load_catalog(PROJECT_ROOT / "catalogs" / "paper.yaml"),
+                            load_catalog(PROJECT_ROOT / "catalogs" / "datasheets.yaml"))
+    return catalog, machines(catalog, PROJECT_ROOT / "cycles")
+
+
+def run(bench, machine: str, axis: str, hidden: list[Hidden], size: float, samples: int = 30000,
+        seed: int = 9001, **recording):
+    catalog, ms = bench
+    m = ms[machine]
+    rec = Recording(samples=samples, seed=seed, noise=2e-3, start=0.37, jitter=0.2, **recording)
+    made = record(m, {axis: hidden}, rec, {axis: [size] * len(hidden)})
+    d = diagnose(m.cycle, catalog, m.pds.id, m.transmission.id, made.trace)
+    return d.axis(axis).result, made
+
+
+def consistent(r) -> None:
+    """One verdict: the ladder is the added effects then the selected ones, each selected one
+    passed every acceptance rule in the round that selected it."""
+    assert [s.label for s in r.ladder] == (["model"] + [f"+ {f.effect}" for f in r.added]
+                                          + [f"+ {e}" for e in r.selected])
+    by_id = {c.effect: c for c in r.candidates}
+    assert all(by_id[e].accepted for e in r.selected)
+    kept = {g.kept for g in r.ambiguous}
+    assert not kept & {e for s in r.ladder for e in s.effects}
+
+
+@pytest.mark.parametrize("machine, axis", [("belt", "x"), ("delta-4kg-eta_r", "axis2")])
+def test_load_side_friction_comes_back_as_load_side_coulomb(bench, machine, axis):
+    # friction on the guide: F/η at the motor while it drives, η_r F while the load drives back
+    r, _ = run(bench, machine, axis, [Hidden("coulomb", "load", {"F": 1.0, "eps": 0.02})], 12.0)
+    consistent(r)
+    assert r.selected == ("coulomb",) and not r.ambiguous
+    assert r.sides["coulomb"] == "load"
+    assert not r.unexplained
+    assert r.ladder[-1].rms <= 1.1 * r.noise
+
+
+def test_load_inertia_error_is_inertia_at_the_load_not_ambiguous_with_kt(bench):
+    r, _ = run(bench, "belt", "x", [Hidden("inertia", "load", {"dJ": 1e-3})], 10.0)
+    consistent(r)
+    assert r.selected == ("inertia",) and not r.ambiguous
+    assert r.sides["inertia"] == "load"
+    assert not r.unexplained
+
+
+def test_a_clearly_better_candidate_is_selected_with_its_runner_up(bench):
+    # a payload error on the delta robot: efficiency and kt explain much of it, payload all of it
+    r, _ = run(bench, "delta-4kg-eta_r", "axis1", [Hidden("payload", "load", {"dm": 0.6})], 12.0,
+               samples=60000)
+    consistent(r)
+    assert r.selected == ("payload",) and not r.ambiguous
+    c = next(c for c in r.candidates if c.effect == "payload")
+    assert c.runner_up is not None and c.runner_up.comparison.decisive
+    assert c.runner_up.effect in ("efficiency", "kt", "static", "inertia")
+
+
+def test_a_small_effect_and_a_big_one_are_credited_each_for_its_own(bench):
+    # the ladder credits only what was selected; an effect that fails a rule is never marked +
+    r, _ = run(bench, "lift", "lift", [Hidden("offset", "motor", {"tau_0": 0.2}),
+                                      Hidden("delay", "motor", {"d": 0.002})], 8.0)
+    consistent(r)
+    assert set(r.selected) == {"offset", "delay"}
+
+
+@pytest.mark.parametrize("seed", [9101, 9102, 9103])
+def test_nothing_missing_at_the_noise_floor_with_dwells_and_coloured_noise(bench, seed):
+    # no hidden effect, AR(1) noise, a trace 4x denser than the cycle rows: nothing is missing
+    r, made = run(bench, "indexing-table", "table", [], 0.0, seed=seed, rho=0.6)
+    consistent(r)
+    assert r.nothing_missing and not r.selected and not r.unexplained and not r.ambiguous
+    assert r.structure.mse_ratio == pytest.approx(1.0, abs=0.1)
+
+
+def test_zero_model_torque_and_a_direct_joint_sensor(bench):
+    # a compensated robot joint (ratio 1, η = 1): the trace is what the model misses; Coulomb,
+    # viscous and an offset come back as exactly that, the side as 'either', and the error falls
+    # to what a least-squares fit of those three terms reaches
+    hidden = [Hidden("coulomb", "load", {"F": 0.3, "eps": 0.01}),
+              Hidden("viscous", "load", {"b": 0.5}), Hidden("offset", "load", {"tau_0": 0.1})]
+    catalog, ms = bench
+    m = ms["joint"]
+    rec = Recording(samples=30000, seed=9201, noise=0.01, start=1.3, jitter=0.3, rho=0.3)
+    made = record(m, {"joint": hidden}, rec, {"joint": [10.0, 6.0, 4.0]})
+    d = diagnose(m.cycle, catalog, m.pds.id, m.transmission.id, made.trace)
+    r = d.axis("joint").result
+    consistent(r)
+    assert set(r.selected) == {"coulomb", "viscous", "offset"}
+    assert all(r.sides[k] == "either" for k in r.selected)
+    a = d.axis("joint")
+    omega = np.interp(a.u % m.cycle.period, m.cycle.t, m.cycle.axis("joint").omega)
+    eps = next(c for c in r.candidates if c.effect == "coulomb").params["omega_e"].value
+    x = np.column_stack((np.tanh(omega / eps), omega, np.ones_like(omega)))
+    best = a.measured - x @ np.linalg.lstsq(x, a.measured, rcond=None)[0]
+    assert r.ladder[-1].rms <= 1.01 * float(np.sqrt(np.mean(best ** 2)))
