@@ -61,7 +61,13 @@ class ImportMap:
 
 
 def read_foreign_csv(path: str | os.PathLike) -> dict[str, np.ndarray]:
-    """The numeric columns of another program's CSV, by header name, with line-exact errors."""
+    """The numeric columns of another program's CSV, by header name (see `read_foreign_table`)."""
+    return read_foreign_table(path)[0]
+
+
+def read_foreign_table(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """The numeric columns of another program's CSV, by header name, with line-exact errors, and
+    the file line of every data row."""
     origin = str(path)
     text = read_text(Path(path))
     lines = [(k + 1, line) for k, line in enumerate(text.splitlines())
@@ -90,7 +96,8 @@ def read_foreign_csv(path: str | os.PathLike) -> dict[str, np.ndarray]:
             except ValueError:
                 raise KaplaneError(origin, f"line {number}, column {header[j]!r}", "a number",
                                    shorten(cell)) from None
-    return {h: data[:, j] for j, h in enumerate(header)}
+    return ({h: data[:, j] for j, h in enumerate(header)},
+            np.array([number for number, _ in lines[1:]], dtype=int))
 
 
 def _column_map(origin: str, where: str, target: str, spec: Any) -> ColumnMap:
@@ -176,13 +183,14 @@ def import_cycle(path: str | os.PathLike, mapping: ImportMap, name: str | None =
                  command: str = "") -> LoadCycle:
     """The cycle of a foreign CSV under a mapping: SI units, t from 0, optional uniform grid."""
     origin = str(path)
-    source = read_foreign_csv(path)
+    source, lines = read_foreign_table(path)
     values: dict[str, np.ndarray] = {}
     for cmap in (mapping.time, *mapping.columns):
         if cmap.column not in source:
             raise KaplaneError(mapping.origin, cmap.target, f"a column of {origin} (one of "
                                + ", ".join(repr(c) for c in source) + ")", repr(cmap.column))
-        values[cmap.target] = source[cmap.column] * _factor(cmap, mapping.origin)
+        with np.errstate(over="ignore", invalid="ignore"):  # an overflow is refused, by line, below
+            values[cmap.target] = source[cmap.column] * _factor(cmap, mapping.origin)
     t = values.pop("t")
     t = t - t[0]
     period = mapping.period
@@ -195,9 +203,10 @@ def import_cycle(path: str | os.PathLike, mapping: ImportMap, name: str | None =
                  else (mapping.origin, "resample"))
         t, values = resample(t, values, mapping.resample, period, *where)
         meta["resampled"] = f"{mapping.resample:g} Hz, linear interpolation"
+        lines = None  # the grid's samples are no line of the export
     return build_cycle(name or Path(origin).stem, t, values, period=period,
                        description=f"Imported from {Path(origin).name}", cycle_source=command,
-                       meta=meta, origin=origin)
+                       meta=meta, origin=origin, lines=lines)
 
 
 def resample(t: np.ndarray, columns: Mapping[str, np.ndarray], rate: float,

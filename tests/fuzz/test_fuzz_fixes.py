@@ -5,6 +5,8 @@ refused where they would break the engine."""
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -103,3 +105,15 @@ def test_degenerate_cycle_values(columns, words):
     with pytest.raises(KaplaneError) as info:
         build_cycle("c", T, columns, origin="c.csv", lines=np.arange(1, 5))
     assert words in str(info.value) and no_controls(str(info.value))
+
+
+def test_import_errors_name_the_export_line_and_overflow_silently_refused(tmp_path):
+    from app.model.cycle_import import ImportMap, import_cycle, parse_column_option
+
+    export = tmp_path / "e.csv"
+    export.write_text("a;b\n# exported\n0;2\n1;3\n2;1e308\n3;5\n")
+    cols = tuple(parse_column_option(c) for c in ("x.omega=b@rpm", "x.tau=b@kN*m"))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no numpy overflow warning on the way to the error
+        with pytest.raises(KaplaneError, match=r"e.csv: line 5, column x.omega: expected 0 or"):
+            import_cycle(export, ImportMap(parse_column_option("t=a"), cols))
