@@ -100,7 +100,8 @@ def test_parse_cell_reads_like_yaml():
 
 # Round-trip saves: every catalogue kaplane ships or tests with, and a heavily commented one.
 def _catalogues() -> list[Path]:
-    found = [*(PROJECT_ROOT / "catalogs").rglob("*.yaml"), *(PROJECT_ROOT / "tests" / "data").glob("*.yaml")]
+    found = [*(PROJECT_ROOT / "catalogs").rglob("*.yaml"),
+             *(PROJECT_ROOT / "tests" / "data").glob("*.yaml")]
     return sorted(p for p in found if "\npds:" in p.read_text(encoding="utf-8"))
 
 
