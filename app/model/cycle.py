@@ -384,7 +384,9 @@ def _load_manifest(path: Path) -> LoadCycle:
                                shorten(unit))
         quantity = "t" if column == "t" else column.partition(".")[2]
         kind = "time" if quantity == "t" else COLUMN_KINDS.get(quantity)
-        cols[column] = cols[column] * unit_factor(unit, kind, origin, f"units.{column}")
+        factor = unit_factor(unit, kind, origin, f"units.{column}")
+        with np.errstate(over="ignore"):  # an overflowing value is refused by its line below
+            cols[column] = cols[column] * factor
     period = doc.get("period")
     if period is not None:
         period = to_si(period, "time", origin, "period", positive=True)

@@ -183,8 +183,9 @@ def load_trace(path: str | os.PathLike, *, columns: Mapping[str, str] | None = N
         if quantity not in QUANTITY_KINDS:
             raise KaplaneError(origin, f"unit of {key!r}", "a unit for t, omega_m, theta_m, tau_m "
                                "or current", shorten(quantity))
-        cols[key] = cols[key] * unit_factor(unit, QUANTITY_KINDS[quantity], origin,
-                                            f"unit of {key}")
+        factor = unit_factor(unit, QUANTITY_KINDS[quantity], origin, f"unit of {key}")
+        with np.errstate(over="ignore"):  # an overflowing value is refused by its line below
+            cols[key] = cols[key] * factor
     return build_trace(cols["t"], cols, kt=kt, name=path.stem, origin=origin, lines=lines)
 
 

@@ -117,3 +117,18 @@ def test_import_errors_name_the_export_line_and_overflow_silently_refused(tmp_pa
         warnings.simplefilter("error")  # no numpy overflow warning on the way to the error
         with pytest.raises(KaplaneError, match=r"e.csv: line 5, column x.omega: expected 0 or"):
             import_cycle(export, ImportMap(parse_column_option("t=a"), cols))
+
+
+def test_a_unit_overflowing_a_manifest_or_trace_value_is_refused_by_line(tmp_path):
+    from app.model.measurement import load_trace
+
+    (tmp_path / "c.csv").write_text("t,a.omega,a.tau\n0,1e307,1\n0.1,1,1\n0.2,1,1\n0.3,1,1\n")
+    (tmp_path / "c.yaml").write_text("data: c.csv\nunits: {a.omega: krpm}\n")
+    rows = "".join(f"{k / 10},{1e307 if k == 3 else k},1\n" for k in range(20))
+    (tmp_path / "t.csv").write_text("t,a.omega_m,a.tau_m\n# scope\n" + rows)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(KaplaneError, match=r"c.csv: line 2, column a.omega: expected a finite"):
+            load_cycle(tmp_path / "c.yaml")
+        with pytest.raises(KaplaneError, match=r"t.csv: line 6, column a.omega_m: expected a fin"):
+            load_trace(tmp_path / "t.csv", units={"a.omega_m": "krpm"})
