@@ -107,13 +107,14 @@ MAGNITUDES = {"inertia": (1e-12, 1e6), "speed": (1e-6, 1e7), "torque": (1e-9, 1e
               "price": (1e-6, 1e12)}
 
 
-def _in_range(origin: str, where: str, value: float, kind: str, shown: Any) -> float:
-    """`value` (SI) when zero or within the kind's `MAGNITUDES`, else a `KaplaneError`."""
+def _quantity(origin: str, where: str, value: Any, kind: str, **checks: bool) -> float:
+    """`value` in SI (see `to_si`); a nonzero one outside the kind's `MAGNITUDES` is refused."""
+    number = to_si(value, kind, origin, where, **checks)
     low, high = MAGNITUDES[kind]
-    if value != 0 and not low <= abs(value) <= high:
+    if number != 0 and not low <= abs(number) <= high:
         raise KaplaneError(origin, where, f"{article(kind)} {kind} between {low:g} and {high:g} "
-                           "in SI units", shorten(shown))
-    return value
+                           "in SI units", shorten(value))
+    return number
 
 
 class _Entry:
@@ -145,9 +146,7 @@ class _Entry:
                 raise KaplaneError(self.origin, f"{self.where}.{key}",
                                    f"{article(kind)} {kind} (required)", "nothing")
             return None
-        where = f"{self.where}.{key}"
-        return _in_range(self.origin, where, to_si(value, kind, self.origin, where, **checks),
-                         kind, value)
+        return _quantity(self.origin, f"{self.where}.{key}", value, kind, **checks)
 
 
 def _text(origin: str, where: str, value: Any) -> str | None:
@@ -176,10 +175,8 @@ def _curve(origin: str, where: str, curve: Any) -> tuple[tuple[float, float], ..
     for k, point in enumerate(curve):
         if not isinstance(point, list) or len(point) != 2:
             raise KaplaneError(origin, f"{where}[{k}]", "a [speed, torque] pair", shorten(point))
-        pts.append(tuple(
-            _in_range(origin, at, to_si(value, kind, origin, at, nonnegative=True), kind, value)
-            for j, (kind, value) in enumerate((("speed", point[0]), ("torque", point[1])))
-            for at in (f"{where}[{k}][{j}]",)))
+        pts.append((_quantity(origin, f"{where}[{k}][0]", point[0], "speed", nonnegative=True),
+                    _quantity(origin, f"{where}[{k}][1]", point[1], "torque", nonnegative=True)))
     if any(b[0] <= a[0] for a, b in zip(pts, pts[1:])):
         raise KaplaneError(origin, where, "speeds in increasing order")
     return tuple(pts)
