@@ -65,16 +65,19 @@ TARGETS = {"exact": 0.95, "false_alarms": 0.01, "residual": 1.2, "seconds": 2.0}
 
 # --- what the diagnosis should say: the one place that knows the result interface ----------
 
-def expected(kind: str, side: str, ids: Sequence[str]) -> tuple[str | None, str]:
-    """The effect id the diagnosis should report for a true kind and side, and the side it
-    should give; None for an out-of-library effect (it should say "unexplained"). A constant
-    offset and a static-load error are `offset` and `static` where the library has them, both
-    `gravity` before."""
+def expected(kind: str, side: str, ids: Sequence[str]) -> list[tuple[str | None, str]]:
+    """The effect ids the diagnosis should report for a true kind and side, each with the side
+    it should give; None for an out-of-library effect (it should say "unexplained"). A
+    Stribeck curve is Coulomb friction and its breakaway excess; a constant offset and a
+    static-load error are `offset` and `static` where the library has them, both `gravity`
+    before."""
     if kind in OUT_OF_LIBRARY:
-        return None, side
+        return [(None, side)]
+    if kind == "stribeck":
+        return [("coulomb", side), ("stribeck", side)]
     if kind in ("offset", "static") and kind not in ids:
-        return "gravity", side
-    return kind, side
+        return [("gravity", side)]
+    return [(kind, side)]
 
 
 @dataclass(frozen=True)
@@ -119,10 +122,13 @@ def reported_parameter(result: Any, eid: str) -> tuple[float, str] | None:
     return None
 
 
-def true_parameter(machine: Machine, axis: str, s: np.ndarray, h: Hidden, at: str, mode: str
-                   ) -> float:
-    """The truth in the reported parameter's terms: a two-sided effect's amplitude at the shaft
-    it is reported at (the best equivalent when that is the other one), a scale, a mass."""
+def true_parameter(machine: Machine, axis: str, s: np.ndarray, h: Hidden, eid: str, at: str,
+                   mode: str) -> float | None:
+    """The truth in the terms of the reported parameter of `eid`: a two-sided effect's amplitude
+    at the shaft it is reported at (the best equivalent when that is the other one; none for
+    the two parts of a Stribeck curve there), a scale, a mass."""
+    if h.kind == "stribeck":
+        return h.params["F" if eid == "coulomb" else "F_s"] if at == h.side else None
     if len(SIDES[h.kind]) > 1:
         return h.amplitude if at == h.side else equivalent_amplitude(machine, axis, s, h, mode)
     if h.kind == "efficiency":
@@ -175,8 +181,9 @@ def draw_hidden(rng: np.random.Generator, machine: Machine, axis: str, kind: str
     peak = omega_l * (i if side == "motor" else 1.0)
     sign = float(rng.choice([-1.0, 1.0]))
     if kind in ("coulomb", "stribeck"):
-        p = {"F": 1.0} if kind == "coulomb" else {"F_s": 1.0,
-                                                   "omega_s": float(rng.uniform(0.08, 0.4)) * peak}
+        p = {"F": 1.0} if kind == "coulomb" else {
+            "F_s": 1.0, "F": float(rng.uniform(0.7, 3.0)),
+            "omega_s": float(rng.uniform(0.08, 0.4)) * peak}
         p["eps"] = float(np.exp(rng.uniform(np.log(0.003), np.log(0.05)))) * peak
         p["atan"] = float(rng.random() < 0.3)
     elif kind == "viscous":
@@ -376,18 +383,20 @@ def run_case(case: Case, machines_: Mapping[str, Machine], catalog: Catalog
     scores = []
     for name, truth in made.axes.items():
         present = [(h, g) for h, g in zip(truth.hidden, truth.sizes) if g >= NEGLIGIBLE]
-        want = [expected(h.kind, h.side, ids) for h, _ in present]
+        pairs = [(h, e) for h, _ in present for e in expected(h.kind, h.side, ids)]
+        want = [e for _, e in pairs]
         tells = [side_evidence(m, name, made.s, h, made.sigma, case.mode) >= SIDE_TELLS
-                 for h, _ in present]
+                 for h, _ in pairs]
         result = d.axis(name).result
         v = verdict(result)
         category = categorise(want, v)
         parameters = []
-        for (h, _), (eid, _) in zip(present, want):
+        for h, (eid, _) in pairs:
             got = reported_parameter(result, eid) if eid in v.selected else None
-            if got is not None and category in ("exact", "ambiguous-ok"):
-                parameters.append((h.kind, true_parameter(m, name, made.s, h, got[1], case.mode),
-                                   got[0]))
+            true = None if got is None else true_parameter(m, name, made.s, h, eid, got[1],
+                                                            case.mode)
+            if true is not None and category in ("exact", "ambiguous-ok"):
+                parameters.append((eid if h.kind == "stribeck" else h.kind, true, got[0]))
         floors = model_floors(m, cycle, name, made.s, truth.clean, truth.hidden, case.mode)
         reach = 0.0
         if case.family == "compensated-joint":

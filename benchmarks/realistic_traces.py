@@ -48,6 +48,9 @@ LIMITS = {"kt": 0.3, "efficiency": 0.4, "delay": 0.01, "static": 0.5, "payload":
 AMPLITUDE = {"coulomb": "F", "viscous": "b", "stribeck": "F_s", "inertia": "dJ", "payload": "dm",
              "static": "scale", "efficiency": "loss", "offset": "tau_0", "kt": "k", "delay": "d",
              "cogging": "A", "bump": "F_b", "backlash": "gap"}
+#: Parameters scaled with the amplitude: a Stribeck curve keeps the ratio of its breakaway
+#: excess to its Coulomb level.
+SCALED_WITH = {"stribeck": ("F",)}
 
 
 # --- the machine: load-side motion and torque at any cycle time -------------------------------
@@ -185,9 +188,12 @@ class Hidden:
     def scaled(self, factor: float) -> "Hidden":
         """The same effect with its amplitude parameter times `factor` (within `LIMITS`)."""
         key = AMPLITUDE[self.kind]
-        value = self.params[key] * factor
         limit = LIMITS.get(self.kind, math.inf)
-        return replace(self, params={**self.params, key: float(np.clip(value, -limit, limit))})
+        value = float(np.clip(self.params[key] * factor, -limit, limit))
+        factor = value / self.params[key]
+        others = {k: self.params[k] * factor for k in SCALED_WITH.get(self.kind, ())
+                  if k in self.params}
+        return replace(self, params={**self.params, **others, key: value})
 
     @property
     def amplitude(self) -> float:
@@ -204,14 +210,15 @@ def smooth_sign(omega: np.ndarray, eps: float, shape: str) -> np.ndarray:
 
 
 def friction(kind: str, p: Mapping[str, float], omega: np.ndarray) -> np.ndarray:
-    """Friction torque opposing the motion at speed ω: Coulomb, viscous or the Stribeck bump."""
+    """Friction torque opposing the motion at speed ω: Coulomb, viscous or a Stribeck curve."""
     shape = "atan" if p.get("atan", 0.0) else "tanh"
     if kind == "coulomb":
         return p["F"] * smooth_sign(omega, p["eps"], shape)
     if kind == "viscous":
         return p["b"] * omega
-    if kind == "stribeck":
-        return p["F_s"] * np.exp(-(omega / p["omega_s"]) ** 2) * smooth_sign(omega, p["eps"], shape)
+    if kind == "stribeck":  # the Stribeck curve: Coulomb level F plus the breakaway excess F_s
+        level = p.get("F", 0.0) + p["F_s"] * np.exp(-(omega / p["omega_s"]) ** 2)
+        return level * smooth_sign(omega, p["eps"], shape)
     raise ValueError(kind)
 
 

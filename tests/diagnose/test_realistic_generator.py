@@ -166,20 +166,23 @@ def test_the_benchmark_scores_verdicts_by_the_truth():
         return Verdict(frozenset(selected), tuple(frozenset(a) for a in ambiguous), unexplained,
                        {}, 1.0)
 
-    coulomb = [expected("coulomb", "load", ids)]
+    coulomb = expected("coulomb", "load", ids)
     assert categorise(coulomb, v({"coulomb"})) == "exact"
     assert categorise(coulomb, v({"coulomb", "viscous"})) == "superset"
     assert categorise(coulomb, v()) == "subset"
     assert categorise(coulomb, v({"viscous"})) == "wrong"
     assert categorise(coulomb, v({"coulomb"}, unexplained=True)) == "superset"
     assert categorise(coulomb, v(ambiguous=[{"coulomb", "viscous"}])) == "ambiguous"
-    kt = [expected("kt", "motor", ids), expected("coulomb", "motor", ids)]
+    kt = expected("kt", "motor", ids) + expected("coulomb", "motor", ids)
     assert categorise(kt, v({"coulomb"}, [{"kt", "efficiency", "inertia"}])) == "ambiguous-ok"
-    assert categorise([expected("bump", "load", ids)], v(unexplained=True)) == "exact"
+    assert categorise(expected("bump", "load", ids), v(unexplained=True)) == "exact"
+    stribeck = expected("stribeck", "motor", ids)  # a Stribeck curve is Coulomb + its excess
+    assert categorise(stribeck, v({"coulomb", "stribeck"})) == "exact"
+    assert categorise(stribeck, v({"coulomb"})) == "subset"
     assert categorise([], v()) == "clean"
     assert categorise([], v(unexplained=True)) == "false-alarm"
-    assert expected("offset", "motor", ("gravity",)) == ("gravity", "motor")
-    assert expected("static", "load", ids) == ("static", "load")
+    assert expected("offset", "motor", ("gravity",)) == [("gravity", "motor")]
+    assert expected("static", "load", ids) == [("static", "load")]
 
 
 def test_the_coarse_cycle_is_every_kth_row_of_the_fine_one_over_the_same_period(bench):
@@ -196,3 +199,13 @@ def test_the_coarse_cycle_is_every_kth_row_of_the_fine_one_over_the_same_period(
             assert np.array_equal(a.extras["dtau_dpayload"], b.extras["dtau_dpayload"][rows])
     assert bench["delta-2kg"].coarse(7).t[-1] < fine.period  # 3930 rows: 7 wraps, 5 closes
     assert bench["delta-2kg"].coarse(5).t[-1] == fine.t[-1]
+
+
+def test_a_stribeck_curve_falls_from_breakaway_to_its_coulomb_level_and_scales_whole():
+    from benchmarks.realistic_traces import friction
+
+    p = {"F": 2.0, "F_s": 1.0, "omega_s": 1.0, "eps": 1e-3}
+    w = np.array([0.01, 10.0, -10.0])
+    assert np.allclose(friction("stribeck", p, w), [3.0 * np.exp(-1e-4), 2.0, -2.0], rtol=1e-9)
+    h = Hidden("stribeck", "load", p).scaled(3.0)
+    assert (h.params["F"], h.params["F_s"], h.params["omega_s"]) == (6.0, 3.0, 1.0)
