@@ -205,7 +205,7 @@ def test_a_stribeck_curve_falls_from_breakaway_to_its_coulomb_level_and_scales_w
     from benchmarks.realistic_traces import friction
 
     p = {"F": 2.0, "F_s": 1.0, "omega_s": 1.0, "eps": 1e-3}
-    w = np.array([0.01, 10.0, -10.0])
-    assert np.allclose(friction("stribeck", p, w), [3.0 * np.exp(-1e-4), 2.0, -2.0], rtol=1e-9)
+    w = np.array([0.02, 10.0, -10.0])
+    assert np.allclose(friction("stribeck", p, w), [2.0 + np.exp(-4e-4), 2.0, -2.0], rtol=1e-9)
     h = Hidden("stribeck", "load", p).scaled(3.0)
     assert (h.params["F"], h.params["F_s"], h.params["omega_s"]) == (6.0, 3.0, 1.0)
