@@ -82,6 +82,11 @@ def run(args: argparse.Namespace) -> int:
 
         out = args.write_corrected
         refuse_inputs((out, out.with_suffix(".yaml")), study_files(args), "--write-corrected")
+    if args.write_corrected:
+        from app.model.files import refuse_inputs
+
+        out = args.write_corrected
+        refuse_inputs((out, out.with_suffix(".yaml")), study_files(args), "--write-corrected")
     cycle, catalog = load_inputs(args)
     trace = trace_reading(args).load(args.measured)
     added = _added(args.add, trace.axis_names)
@@ -89,9 +94,8 @@ def run(args: argparse.Namespace) -> int:
     resized = resize_with_effects(cycle, catalog, d, args.efficiency_mode)
     margins = None if resized is None else resized[1]
     if resized is not None and args.write_corrected:
-        write_cycle(resized[0], args.write_corrected,
-                    f"{cycle.name} corrected by kaplane diagnose with "
-                    + "; ".join(f"{a}: {', '.join(e)}" for a, e in added.items() if e))
+        corrected = _as_written(resized[0], cycle, added, args)
+        write_cycle(corrected, args.write_corrected, corrected.description)
         print(f"wrote {args.write_corrected}", file=sys.stderr)
     cycle_file = Path(args.cycle or DEFAULT_CYCLE)
     if args.save_study:
@@ -114,6 +118,28 @@ def run(args: argparse.Namespace) -> int:
         return 0
     print_diagnosis(d, margins)
     return 0
+
+
+def _as_written(resized, cycle, added: dict[str, list[str]], args: argparse.Namespace):
+    """The corrected cycle as written by --write-corrected: its own name, a description of the
+    correction and, as its source, the diagnose command that regenerates it (not the original
+    cycle's, so the two never look alike)."""
+    import shlex
+    from dataclasses import replace
+
+    from app.defaults import DEFAULT_CATALOG, DEFAULT_CYCLE
+
+    words = ["kaplane", "diagnose", "--cycle", str(args.cycle or DEFAULT_CYCLE), "--catalog",
+             str(args.catalog or DEFAULT_CATALOG), "--efficiency-mode", args.efficiency_mode,
+             "--pds", args.pds, "--transmission", args.transmission, "--measured",
+             str(args.measured)]
+    for option, values in (("--add", args.add), ("--column", args.column), ("--unit", args.unit),
+                           ("--kt", args.kt)):
+        words += [w for v in values for w in (option, v)]
+    effects = "; ".join(f"{a}: {', '.join(e)}" for a, e in added.items() if e)
+    return replace(resized, name=f"{cycle.name} (corrected)", source=shlex.join(
+        [*words, "--write-corrected", str(args.write_corrected)]),
+        description=f"{cycle.name} corrected by kaplane diagnose with {effects}")
 
 
 def _params(params) -> dict:

@@ -116,3 +116,20 @@ def test_synth_onto_its_cycle_is_refused(capsys, tmp_path):
     _refused(capsys, ["synth", "--cycle", str(manifest), "--pds", "PDS4", "--transmission", "G9",
                       "-o", str(csv)], f"found the input {csv}")
     assert csv.read_bytes() == before
+
+
+def test_the_corrected_cycle_is_named_and_sourced_as_the_correction(capsys, tmp_path):
+    from app.defaults import DEFAULT_CYCLE
+    from app.model.cycle import load_cycle
+
+    trace, out = tmp_path / "trace.csv", tmp_path / "corrected.csv"
+    assert main(["synth", "--pds", "PDS4", "--transmission", "G9", "--effect", "viscous,b=1e-4",
+                 "--periods", "2", "--rate", "500", "--seed", "3", "-o", str(trace)]) == 0
+    assert main(["diagnose", "--pds", "PDS4", "--transmission", "G9", "--measured", str(trace),
+                 "--add", "viscous", "--write-corrected", str(out)]) == 0
+    capsys.readouterr()
+    original, corrected = load_cycle(DEFAULT_CYCLE), load_cycle(out)
+    assert corrected.name == f"{original.name} (corrected)"
+    assert corrected.source.startswith("kaplane diagnose --cycle ")
+    assert f"--add viscous --write-corrected {out}" in corrected.source
+    assert corrected.source != original.source and "viscous" in corrected.description
