@@ -182,12 +182,14 @@ class _Flow:
                 else:
                     self.page.texts.append(Text(x, self.y, cell, size, weight))
 
-        def header() -> None:
-            row(table.header, "bold")
+        def header() -> None:  # a header cell may hold lines: a name, then its unit
+            lines = [h.split("\n") for h in table.header]
+            for k in range(max(map(len, lines))):
+                row(tuple(h[k] if k < len(h) else "" for h in lines), "bold")
             self.page.rules.append(Rule(LEFT, right, self.y + 0.35 * size))
             self.y += 0.35 * size
 
-        self.room(3 * size * LEADING)
+        self.room((2 + max(h.count("\n") + 1 for h in table.header)) * size * LEADING)
         header()
         for cells in table.rows:
             if self.y + size * LEADING > BOTTOM:
@@ -227,7 +229,8 @@ def _fit_columns(table: Table) -> tuple[float, list[float]]:
     with the size, the padding does not, so one rescaling (and a check) is enough; never below
     `MIN_TABLE_SIZE`."""
     def widths_at(size: float) -> list[float]:
-        return [max([text_width(h, size, "bold")] + [text_width(r[j], size) for r in table.rows])
+        return [max([text_width(line, size, "bold") for line in h.split("\n")]
+                    + [text_width(r[j], size) for r in table.rows])
                 + CELL_PAD for j, h in enumerate(table.header)]
 
     size = style.TABLE_SIZE

@@ -117,13 +117,15 @@ def summary_tables(sizing: Sizing, chosen: Mapping[str, tuple[int, int] | None])
                       f"{r.k_m[p, t]:.3f}", f"{r.a_m_rms[p, t]:.1f}", f"{r.a_m_peak[p, t]:.1f}"))
     numeric = (False, False, False) + (True,) * (len(header) - 5) + (False, False)
     margins = Table(header, tuple(rows), numeric,
-                    "Margins with the catalogue's (real) transmission; '–': the check does not "
-                    "apply (no data in the catalogue). 'limited by' names the smallest margin.")
-    motor = Table(("axis", "pair", "ω_m,peak", "ω_pds,max", "τ_m,rms", "τ_pds,rated",
-                   "τ_m,peak", "τ_m,ube", "τ_pds,max", "K_m", "A_m,rms", "A_m,peak"),
+                    "Margins (limit / requirement, no unit; feasible when every one is at least "
+                    "1) with the catalogue's (real) transmission; '–': the check does not apply "
+                    "(no data in the catalogue). 'limited by' names the smallest margin.")
+    motor = Table(("axis", "pair", "ω_m,peak\nrpm", "ω_pds,max\nrpm", "τ_m,rms\nN·m",
+                   "τ_pds,rated\nN·m", "τ_m,peak\nN·m", "τ_m,ube\nN·m", "τ_pds,max\nN·m",
+                   "K_m\n√kg·m/s", "A_m,rms\n√kg·m/s²", "A_m,peak\n√kg·m/s²"),
                   tuple(shaft), (False, False) + (True,) * 10,
-                  "At the motor shaft, the cycle's requirement against the PDS's limits: speeds "
-                  "in rpm, torques in N·m, K_m in √kg·m/s, A_m in √kg·m/s² (12)-(15), (21).")
+                  "At the motor shaft, the cycle's requirement against the PDS's limits "
+                  "(12)-(15), (21). The JSON of `kaplane size` gives the same in SI (rad/s).")
     return margins, motor
 
 
