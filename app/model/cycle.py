@@ -162,7 +162,7 @@ def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,
     warnings: list[str] = []
     if t.ndim != 1 or len(t) < MIN_SAMPLES:
         raise KaplaneError(origin, "column t", f"at least {MIN_SAMPLES} samples", str(t.size))
-    _check_finite(origin, "t", t, place)
+    check_values(origin, "t", t, place)
     bad = np.nonzero(~(np.diff(t) > 0))[0]
     if bad.size:
         i = int(bad[0])
@@ -191,7 +191,7 @@ def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,
         arr = np.asarray(values, dtype=float)
         if arr.shape != t.shape:
             raise KaplaneError(origin, f"column {key}", f"{len(t)} values", str(arr.size))
-        _check_finite(origin, key, arr, place)
+        check_values(origin, key, arr, place)
         by_axis.setdefault(axis, {})[quantity] = arr
     if not by_axis:
         raise KaplaneError(origin, "header", "columns <axis>.omega and <axis>.tau for at least one "
@@ -248,8 +248,9 @@ class SamplePlaces:
         return f"line {int(self.lines[i])}" if self.lines is not None else f"sample {i + 1}"
 
 
-def _check_finite(origin: str, column: str, arr: np.ndarray, place: SamplePlaces) -> None:
-    """Refuse NaN, infinite and absurdly large values, naming the first one's line."""
+def check_values(origin: str, column: str, arr: np.ndarray, place: SamplePlaces) -> None:
+    """Refuse NaN, infinite, absurdly large and subnormal values, naming the first one's line
+    (cycles and traces alike)."""
     size = np.abs(arr)
     bad = np.nonzero(~(size <= MAX_MAGNITUDE) | ((size > 0) & (size < MIN_MAGNITUDE)))[0]
     if bad.size:

@@ -16,7 +16,7 @@ from typing import Mapping
 
 import numpy as np
 
-from app.model.cycle import MAX_MAGNITUDE, SamplePlaces, read_csv_table
+from app.model.cycle import SamplePlaces, check_values, read_csv_table
 from app.model.errors import KaplaneError, shorten
 from app.model.units import unit_factor
 
@@ -83,7 +83,7 @@ def build_trace(t: np.ndarray, columns: Mapping[str, np.ndarray], *,
     if t.ndim != 1 or t.size < MIN_SAMPLES:
         raise KaplaneError(origin, "column t", f"at least {MIN_SAMPLES} samples", str(t.size))
     place = SamplePlaces(lines)
-    _finite(origin, "t", t, place)
+    check_values(origin, "t", t, place)
     bad = np.nonzero(np.diff(t) <= 0)[0]
     if bad.size:
         i = int(bad[0])
@@ -101,7 +101,7 @@ def build_trace(t: np.ndarray, columns: Mapping[str, np.ndarray], *,
         arr = np.asarray(values, dtype=float)
         if arr.shape != t.shape:
             raise KaplaneError(origin, f"column {key}", f"{t.size} values", str(arr.size))
-        _finite(origin, key, arr, place)
+        check_values(origin, key, arr, place)
         by_axis.setdefault(axis, {})[quantity] = arr
     if not by_axis:
         raise KaplaneError(origin, "header", "a speed and a torque column for at least one axis",
@@ -134,16 +134,6 @@ def build_trace(t: np.ndarray, columns: Mapping[str, np.ndarray], *,
                                "neither")
         axes.append(MeasuredAxis(axis, omega, tau, theta))
     return MeasuredTrace(name, t, tuple(axes), origin, tuple(notes))
-
-
-def _finite(origin: str, column: str, arr: np.ndarray, place: SamplePlaces) -> None:
-    """Refuse NaN, infinite and absurdly large values (as cycles do), naming the line."""
-    bad = np.nonzero(~(np.abs(arr) <= MAX_MAGNITUDE))[0]
-    if bad.size:
-        value = float(arr[bad[0]])
-        expected = ("a finite number" if not np.isfinite(value)
-                    else f"a number of magnitude at most {MAX_MAGNITUDE:g} (SI)")
-        raise KaplaneError(origin, f"{place(int(bad[0]))}, column {column}", expected, f"{value:g}")
 
 
 @dataclass(frozen=True)

@@ -209,4 +209,4 @@ def test_16_sample_trace_is_not_aligned_at_an_absurd_offset(tmp_path):
 def test_trace_speeds_times_1e300_overflowing_the_alignment(tmp_path):
     refused(kaplane("diagnose", "--pds", "PDS4", "--transmission", "G9", "--measured",
                     trace_file(tmp_path, "huge.csv", 1e300, 8.0)),
-            "huge.csv: line 3, column axis1.omega_m", "magnitude at most 1e+09")
+            "huge.csv: line 3, column axis1.omega_m", "magnitude 1e-100 to 1e+09")
