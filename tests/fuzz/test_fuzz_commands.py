@@ -99,8 +99,10 @@ def test_zero_acceleration_cycle_sizes_with_the_optimum_at_infinity(files):
         assert pair["m_v"] == pytest.approx(top / (2 * pair["ratio"]), rel=1e-12)
 
 
-def test_zero_acceleration_cycle_reports(files, tmp_path):
+def test_zero_acceleration_cycle_plots_and_reports(files, tmp_path):
+    succeeded(kaplane("plot", "ka", "--cycle", files["constant-speed"], "-o", tmp_path / "k.png"))
     succeeded(kaplane("report", "--cycle", files["constant-speed"], "-o", tmp_path / "r.pdf"))
+    assert (tmp_path / "k.png").read_bytes().startswith(b"\x89PNG")
     assert (tmp_path / "r.pdf").read_bytes().startswith(b"%PDF")
 
 
