@@ -219,9 +219,14 @@ class KaplaneApp(App):
 
     # --- view actions ---------------------------------------------------------------------
     def action_help(self) -> None:
+        """The help of the screen on show; kept once made, so it opens again at once."""
         from app.tui.screens.help import HelpScreen
 
-        self.push_screen(HelpScreen(type(self.screen)))
+        current = type(self.screen)
+        name = f"help:{current.__module__}.{current.__qualname__}"
+        if not self.is_screen_installed(name):
+            self.install_screen(HelpScreen(current), name)
+        self.push_screen(name)
 
     def action_axis(self, index: int) -> None:
         if self._require_session():

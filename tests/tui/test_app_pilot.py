@@ -242,13 +242,21 @@ def test_axis_keys_modes_and_plot_follow_the_cursor(study):
 
 
 def test_help_lists_every_key_and_the_palette_offers_them(study):
+    from rich.text import Text
+
     from app.tui.screens.help import binding_sources, help_renderable, keys_text, listed
 
     text = keys_text().plain
     for _, cls in binding_sources():
-        for b in listed(cls.BINDINGS):
+        shown = listed(cls.BINDINGS)
+        for b in cls.BINDINGS:
+            stands_for = [s for s in shown if s.key_display
+                          and s.action.split("(")[0] == b.action.split("(")[0]]
+            assert b in shown or stands_for, f"{b.key} of {cls.__name__} is not in the help"
+        for b in shown:
             assert (b.tooltip or b.description) in text
     assert "1…9" in text and "Axis 2" not in text  # the axis keys take one line
+    assert "Previous match" in text and "Zoom out" in text and "Pan down" in text
 
     async def scenario(app, pilot):
         from app.tui.commands import KaplaneCommands
@@ -261,15 +269,16 @@ def test_help_lists_every_key_and_the_palette_offers_them(study):
         await pilot.press("question_mark")
         assert await until(pilot, lambda: type(app.screen).__name__ == "HelpScreen")
         shown = help_renderable(app.screen.current)
-        assert str(shown.renderables[0]).startswith("Triage sheet\n")  # this screen's keys first
+        assert str(shown.renderables[0]) == "Triage sheet"  # this screen's keys first
         await pilot.press("escape")
         await pilot.press("enter")
         assert await until(pilot, lambda: sheet_on(app, FeasibilityScreen))
         await pilot.press("question_mark")
         assert await until(pilot, lambda: type(app.screen).__name__ == "HelpScreen")
-        first = str(help_renderable(app.screen.current).renderables[0]).splitlines()
-        assert first[0] == "Feasibility sheet" and "Everywhere" in first
-        assert first.index("Triage and feasibility sheets") < first.index("Everywhere")
+        headings = [str(r) for r in help_renderable(app.screen.current).renderables
+                    if isinstance(r, Text) and str(r)]
+        assert headings[0] == "Feasibility sheet"
+        assert headings.index("Triage and feasibility sheets") < headings.index("Everywhere")
     drive(study, scenario)
 
 

@@ -12,6 +12,7 @@ from importlib.resources import files
 
 from rich.console import Group
 from rich.markdown import Markdown
+from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.binding import Binding
@@ -24,7 +25,8 @@ ALSO = (("Ctrl+P", "command palette: every action by name"),
         ("arrows hjkl", "move the cursor / pan the plot"))
 KEY_NAMES = {"question_mark": "?", "slash": "/", "plus": "+", "equals_sign": "=", "minus": "-",
              "left_square_bracket": "[", "right_square_bracket": "]", "escape": "Esc",
-             "enter": "Enter", "delete": "Del", "colon": ":"}
+             "enter": "Enter", "delete": "Del", "colon": ":", "ctrl+s": "Ctrl+S",
+             "ctrl+r": "Ctrl+R", "left": "←", "right": "→", "up": "↑", "down": "↓"}
 
 
 def binding_sources() -> list[tuple[str, type]]:
@@ -55,15 +57,16 @@ def key_text(binding: Binding) -> str:
 
 
 def listed(bindings) -> list[Binding]:
-    """The bindings the help names: one line per action, so `1`…`9` (one action with nine
-    arguments, only the first with a tooltip) take one line, not nine."""
-    out, actions = [], set()
+    """The bindings the help names: all but those a binding of the same action stands for by
+    its key display (`1…9` for the nine axis keys), so the axis keys take one line, not nine."""
+    out, grouped = [], set()
     for b in bindings:
         b = b if isinstance(b, Binding) else Binding(*b)
         name = b.action.split("(")[0]
-        if name in actions and not b.tooltip:
+        if name in grouped:
             continue
-        actions.add(name)
+        if b.key_display:
+            grouped.add(name)
         out.append(b)
     return out
 
@@ -80,30 +83,42 @@ def ordered_sources(current: type | None) -> list[tuple[str, type]]:
     return first + [s for s in sources if s not in first]
 
 
-def keys_text(current: type | None = None) -> Text:
-    """Every binding grouped by where it applies, the current screen's groups first."""
-    out = Text()
+def key_rows(current: type | None = None) -> list[tuple[str, list[tuple[str, str]]]]:
+    """(heading, [(keys, what)]) of every binding grouped by where it applies, the current
+    screen's groups first."""
+    out = []
     for heading, cls in ordered_sources(current):
-        out.append(f"{heading}\n", style="bold underline")
+        rows = []
         for b in listed(cls.BINDINGS):
             text = b.tooltip or b.description
             if b.description and text != b.description:
                 text = f"{b.description}: {text}"
-            out.append(f"  {key_text(b):<14}", style="bold")
-            out.append(f" {text}\n")
-        out.append("\n")
-    out.append("Also\n", style="bold underline")
-    for key, text in ALSO:
-        out.append(f"  {key:<14}", style="bold")
-        out.append(f" {text}\n")
-    return out
+            rows.append((key_text(b), text))
+        out.append((heading, rows))
+    return out + [("Also", list(ALSO))]
+
+
+def keys_text(current: type | None = None) -> Text:
+    """The key tables as plain text (headings, then a line per key)."""
+    return Text("\n".join(f"{heading}\n" + "\n".join(f"  {k:<14} {t}" for k, t in rows)
+                          for heading, rows in key_rows(current)))
 
 
 @cache
 def help_renderable(current: type | None) -> Group:
-    """The keys, then the help text (built once per screen kind)."""
+    """The key tables (a text column that wraps beside the keys), then the help text; built
+    once per screen kind."""
+    parts = []
+    for heading, rows in key_rows(current):
+        parts.append(Text(heading, style="bold underline"))
+        table = Table(box=None, show_header=False, padding=(0, 1), pad_edge=True)
+        table.add_column(style="bold", no_wrap=True, min_width=14)
+        table.add_column(ratio=1)
+        for keys, text in rows:
+            table.add_row(keys, text)
+        parts += [table, Text("")]
     prose = files("app.tui").joinpath("help.md").read_text(encoding="utf-8")
-    return Group(keys_text(current), Markdown(prose))
+    return Group(*parts, Markdown(prose))
 
 
 class HelpScreen(Screen[None]):
