@@ -218,17 +218,20 @@ def settle(problem: AxisProblem, terms: list[Term],
 def candidate(problem: AxisProblem, x: Trial, runner_up: RunnerUp | None = None) -> Candidate:
     ok, reason = accept(x.evidence)
     return Candidate(x.kind, problem.params(x.fit, len(x.fit.terms) - 1), x.evidence,
-                     float(np.sqrt(x.fit.sse / problem.n)),
-                     float(np.sqrt(x.fit.heldout.sum() / problem.n)), ok, reason, x.placement,
-                     runner_up)
+                     rms(x.fit, problem), rms(x.fit, problem, heldout=True), ok, reason,
+                     x.placement, runner_up)
+
+
+def rms(fit: Fit, problem: AxisProblem, heldout: bool = False) -> float:
+    """The RMS error of a fit (on held-out folds when `heldout`)."""
+    return float(np.sqrt((fit.heldout.sum() if heldout else fit.sse) / problem.n))
 
 
 def step(label: str, fit: Fit, problem: AxisProblem) -> LadderStep:
-    rms = float(np.sqrt(fit.sse / problem.n))
     ref = float(np.sqrt(np.mean(problem.y ** 2)))
-    return LadderStep(label, tuple(e.id for e, _ in fit.terms), rms,
-                      float(np.sqrt(fit.heldout.sum() / problem.n)),
-                      rms / ref if ref > 0 else float("inf"))
+    return LadderStep(label, tuple(e.id for e, _ in fit.terms), rms(fit, problem),
+                      rms(fit, problem, heldout=True),
+                      rms(fit, problem) / ref if ref > 0 else float("inf"))
 
 
 def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
@@ -266,7 +269,8 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
     chosen: dict[str, Candidate] = {}
     selected_terms: list[Term] = []
     ambiguous: list[Ambiguity] = []
-    work_terms, work = list(terms), (problem.fit(terms) if terms else current)
+    # trials are fitted on signals whose power flow follows the load torque found so far
+    work_terms, active, work = list(terms), flow, current
     first_round = True
     while pool:
         if not first_round and len(pool) > LATER_ROUND_FITS:
@@ -277,21 +281,21 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
                 if not set(KINDS[k].requires) <= {e.id for e, _ in work_terms}:
                     quick.append(-np.inf)
                     continue
-                e = placements(problem, k)[0]
-                nl = problem.scan(work_terms, e, work) if (e.nonlinear or e.shift) else {}
+                e = placements(active, k)[0]
+                nl = active.scan(work_terms, e, work) if (e.nonlinear or e.shift) else {}
                 x = None if nl is None else Trial(e, nl, work, {})
                 quick.append(-np.inf if x is None else projection_gain(
-                    trial_column(problem, x, work), basis, work.residual))
+                    trial_column(active, x, work), basis, work.residual))
             pool = [pool[i] for i in np.argsort(quick)[::-1][:LATER_ROUND_FITS]]
         present = {e.id for e, _ in work_terms}
         ready = [k for k in pool if set(KINDS[k].requires) <= present]
-        trials = [x for x in (placed_trial(problem, work_terms, k, work, True) for k in ready)
+        trials = [x for x in (placed_trial(active, work_terms, k, work, True) for k in ready)
                   if x]
         if not trials:
             break
         trials.sort(key=lambda x: -x.evidence["heldout_gain"])
         if first_round:
-            first = {x.kind: candidate(problem, x) for x in trials}
+            first = {x.kind: candidate(active, x) for x in trials}
             first_round = False
             # what explained nothing at all alone is not tried again
             pool = [k for k in pool if k not in {x.kind for x in trials
@@ -300,8 +304,8 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
         if not any(x.accepted for x in trials):
             break
         basis = orthonormal(design(work))
-        beyond = Beyond.of([trial_column(problem, x, work) for x in trials], basis, work.residual)
-        best = look_ahead(trials, beyond, problem.n)
+        beyond = Beyond.of([trial_column(active, x, work) for x in trials], basis, work.residual)
+        best = look_ahead(trials, beyond, active.n)
         b = trials.index(best)
         same = equivalents(trials, b, beyond)
         if len(same) > 1 and not best.effect.measurement:
@@ -310,7 +314,7 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
             # measurement error imitated by physical effects (kt ≡ efficiency + rotor inertia)
             # is not decided without a motion that separates them
             same = []
-        close = [(i, c) for i, c in rivals(problem, trials, b, beyond, sigma) if not c.decisive]
+        close = [(i, c) for i, c in rivals(active, trials, b, beyond, sigma) if not c.decisive]
         if same or close:
             group = [b, *same, *(i for i, _ in close if i not in same)]
             ids = tuple(trials[i].kind for i in group)
@@ -327,18 +331,20 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
             # one of them explains it, whichever: keep the best in the working model (not among
             # the selected, never in the ladder) so that the others are judged on what is left
             work_terms.append((best.effect, best.nl))
-            work = best.fit
+            active, work = problem.flowing(work_terms)
             continue
         runner = None
-        others = [(i, c) for i, c in rivals(problem, trials, b, beyond, sigma)]
+        others = [(i, c) for i, c in rivals(active, trials, b, beyond, sigma)]
         if others:
             i, c = max(others, key=lambda ic: trials[ic[0]].evidence["heldout_gain"])
             share = trials[i].evidence["heldout_gain"] / max(best.evidence["heldout_gain"], 1e-300)
             runner = RunnerUp(trials[i].kind, share, c)
-        chosen[best.kind] = candidate(problem, best, runner)
+        chosen[best.kind] = candidate(active, best, runner)
         selected_terms.append((best.effect, best.nl))
         work_terms.append((best.effect, best.nl))
-        work = best.fit
+        active, work = problem.flowing(work_terms)
+        chosen[best.kind] = replace(chosen[best.kind], error_after=rms(work, problem),
+                                    heldout_after=rms(work, problem, heldout=True))
         pool = [k for k in pool if k != best.kind]
     selected = tuple(e.id for e, _ in selected_terms)
     placed = {}

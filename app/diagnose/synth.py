@@ -21,6 +21,8 @@ from app.model.measurement import MeasuredAxis, MeasuredTrace, PeriodicGrid
 
 #: Backlash is outside the effect library on purpose: the diagnosis must call it unexplained.
 OUTSIDE_LIBRARY = ("backlash",)
+#: Effects the synthesiser applies itself, not through their regressor.
+SPECIAL = ("backlash", "kt", "delay")
 
 
 @dataclass(frozen=True)
@@ -75,17 +77,23 @@ def synthesize(cycle: LoadCycle, pds: Pds, transmission: Transmission,
         mine = [h for h in hidden if h.applies(axis.name)]
         lag = sum(float(h.params["d"]) for h in mine if h.effect == "delay")
         motion = source.at(u, t)
+        placed = [(h, effect(h.effect)) for h in mine if h.effect not in SPECIAL]
+        values = {id(h): {**e.defaults(source), **h.params} for h, e in placed}
+        # load-side torques are load torque: the power flow follows τ_l + Δτ_l (E2)
+        rows = source.at(grid.x, grid.x)
+        load = sum((transmission.ratio * e.contribution(rows, values[id(h)]) / rows.factor
+                    for h, e in placed if e.side == "load" and e.torque), np.zeros(grid.x.size))
+        if np.any(load):
+            source = source.with_load(source.closed(load))
         sig = source.at(u - lag, t)
-        tau = sig.tau_model.copy()
+        tau = sig.tau_model + sum((e.contribution(sig, values[id(h)]) for h, e in placed),
+                                  np.zeros(n))
         scale = 1.0
         for h in mine:
             if h.effect == "backlash":
                 tau = backlash(tau, sig, pds.j_m, float(h.params["gap"]))
             elif h.effect == "kt":
                 scale *= 1.0 + float(h.params["kt_error"])
-            elif h.effect != "delay":
-                e = effect(h.effect)
-                tau = tau + e.contribution(sig, {**e.defaults(source), **h.params})
         tau = scale * tau + coloured_noise(rng, settings.noise * pds.tau_rated, settings.rho, n)
         if settings.quantum > 0:
             tau = np.round(tau / settings.quantum) * settings.quantum
