@@ -258,12 +258,13 @@ def cubic_sums(tau: np.ndarray, alpha: np.ndarray, w: np.ndarray, s: np.ndarray)
     with np.errstate(divide="ignore", invalid="ignore"):
         root = np.where(tau * alpha < 0, -tau / alpha, np.inf)
     order = np.argsort(root, kind="stable")
-    coefficients = np.stack((tau ** 3, 3 * tau ** 2 * alpha, 3 * tau * alpha ** 2, alpha ** 3))
-    signed = coefficients[:, order] * (w * sign)[order]
-    before = np.concatenate((np.zeros((4, 1)), np.cumsum(signed, axis=1)), axis=1)
     past = np.searchsorted(root[order], s, side="right")
-    a0, a1, a2, a3 = before[:, -1:] - 2 * before[:, past]
-    return a0 + s * (a1 + s * (a2 + s * a3))
+    tau, alpha, weight = tau[order], alpha[order], (w * sign)[order]
+    out = np.zeros(len(s))
+    for k, (m, n) in enumerate(((3, 0), (2, 1), (1, 2), (0, 3))):  # (τ + sα)³ = Σ C(3,k) τ^m α^n s^k
+        before = np.concatenate(([0.0], np.cumsum((1, 3, 3, 1)[k] * tau ** m * alpha ** n * weight)))
+        out += (before[-1] - 2 * before[past]) * s ** k
+    return out
 
 
 def evaluate_pairs(axis: AxisCycle, weights: np.ndarray, stats: CycleStats, pds: PdsArrays,
