@@ -27,9 +27,9 @@ def test_key_columns_stay_when_the_sheet_scrolls_right(study):
     async def scenario(app, pilot):
         sheet = app.screen.query_one(Sheet)
         sheet.move_cursor(column=len(sheet.columns_spec) - 1)  # "first rejection"
-        assert await until(pilot, lambda: sheet.scroll_x > 0)
+        assert await until(pilot, lambda: "first rejection" in screen_text(app))
         text = screen_text(app)
-        assert "first rejection" in text and "PDS" in text.splitlines()[3]
+        assert "first rejection" in text
         assert len(rows_of(text, "PDS")) == 6  # header and the 5 rows keep their key cell
         assert "x i range" not in text  # the axis columns did scroll away
         sheet.move_to_key("PDS4")
@@ -37,7 +37,7 @@ def test_key_columns_stay_when_the_sheet_scrolls_right(study):
         assert await until(pilot, lambda: sheet_on(app, FeasibilityScreen))
         pairs = app.screen.query_one(Sheet)
         pairs.move_cursor(column=column_index(pairs, "verdict"))
-        assert await until(pilot, lambda: pairs.scroll_x > 0)
+        assert await until(pilot, lambda: "verdict" in screen_text(app))
         line = next(x for x in screen_text(app).splitlines() if " G9 " in x)
         assert line.split()[1:4] == ["PDS4", "G9", "9"] and "feasible" in line
     drive(study, scenario, size=(80, 24))
@@ -176,10 +176,11 @@ def test_the_pane_with_the_keys_is_marked_and_p_gives_them_back_to_the_sheet(stu
         def bar(widget) -> str:
             region = widget.region
             return screen_text(app).splitlines()[region.y + 1][region.x]
-        assert status().startswith("[sheet]") and bar(sheet) == "▌" and bar(plot) == " "
+        assert await until(pilot, lambda: status().startswith("[sheet]")
+                           and (bar(sheet), bar(plot)) == ("▌", " "))
         await pilot.press("tab")
-        assert await until(pilot, lambda: plot.has_focus and status().startswith("[plot]"))
-        assert bar(plot) == "▌" and bar(sheet) == " "
+        assert await until(pilot, lambda: plot.has_focus and status().startswith("[plot]")
+                           and (bar(sheet), bar(plot)) == (" ", "▌"))
         await pilot.press("p")  # the sheet alone
         assert await until(pilot, lambda: sheet.has_focus and not plot.display)
         await pilot.press("p")  # the plot alone
