@@ -23,6 +23,7 @@ from app.plots.document import Document, Items, Paragraph, Section, Table
 from app.plots.ka import ka_figure, ka_overview
 from app.plots.labels import headroom_text
 from app.plots.time import time_figure
+from app.wording import plural
 
 #: What each margin checks, for the "limited by" column.
 MARGIN_NAMES = {
@@ -196,10 +197,11 @@ def report_document(sizing: Sizing, inputs: tuple[InputFile, ...],
     cycle, catalog = sizing.cycle, sizing.catalog
     items = [(f.role, f"{f.path}\n{f.sha256}") for f in inputs]
     items += [
-        ("axes", f"{cycle.name}: {len(cycle.axes)} axes ({', '.join(cycle.axis_names)}), "
+        ("axes", f"{cycle.name}: {plural(len(cycle.axes), 'axis', 'axes')} "
+                 f"({', '.join(cycle.axis_names)}), "
                  f"period {cycle.period:.4g} s, {len(cycle.t)} samples"),
-        ("candidates", f"{catalog.name}: {len(catalog.pds)} PDS, {len(catalog.transmissions)} "
-                       "transmissions"),
+        ("candidates", f"{catalog.name}: {plural(len(catalog.pds), 'PDS', 'PDS')}, "
+                       f"{plural(len(catalog.transmissions), 'transmission')}"),
         ("efficiency mode", MODES[sizing.mode]),
         ("selection", "; ".join(f"{n} = {p}:{t}" for n, (p, t) in selections.items()) or
          "none given"),
