@@ -316,7 +316,7 @@ class AxisProblem:
         lo, hi = Delay.limits
         d = base.delay
         fit = base
-        for i in range(2):
+        for i in range(6):
             slope = -np.gradient(self.prediction(fit), self.t)
             step = inner(slope, fit.residual) / max(inner(slope, slope), 1e-300)
             d = float(np.clip(d + step, lo, hi))

@@ -96,9 +96,15 @@ def noise_level(y: np.ndarray, u: np.ndarray, period: float) -> float:
     if d.size < 10:
         d2 = y[2:] - 2 * y[1:-1] + y[:-2]
         return float(np.sqrt(np.mean(d2 ** 2) / 6))
+    # robust to the few samples where something sharp moves by a sample between periods (a
+    # backlash edge, a turn of the power flow): the median absolute deviation, as a Gaussian σ
+    spread = 1.4826 * float(np.median(np.abs(d - np.median(d))))
+    inliers = np.abs(d) <= 5.0 * max(spread, 1e-300)
+    d = d[inliers]
     rho = float(np.clip(correlation(d[1:], d[:-1]), 0.0, 0.999)) if d.size > 2 else 0.0
-    den = float(np.sum(np.concatenate(weights) + rho * np.concatenate(mixes)))
-    return float(np.sqrt(inner(d, d) / den))
+    scale = np.concatenate(weights)[inliers] + rho * np.concatenate(mixes)[inliers]
+    # a Gaussian cut at 5σ keeps 1 − 5.7e-7 of its variance: no correction needed
+    return float(np.sqrt(inner(d, d) / float(np.sum(scale))))
 
 
 def structure_test(r: np.ndarray, u: np.ndarray, period: float, sigma: float) -> StructureTest:
@@ -157,7 +163,11 @@ def _period_spread(r: np.ndarray, k: np.ndarray, bins: np.ndarray,
     per_bin = np.bincount(np.flatnonzero(full) % m, weights=c_means[full],
                           minlength=m) / np.maximum(periods, 1)
     dev = np.where(full, c_means - np.tile(per_bin, k.max() + 1), 0.0)
-    v = inner(dev, dev) / max(int(np.sum(periods[have] - 1)), 1)
+    # robust to a few cells where something sharp moves by a sample between periods: the median
+    # absolute deviation as a Gaussian σ, corrected for the mean taken out of each bin (K − 1)/K
+    kept = periods[np.flatnonzero(full) % m]
+    scaled = dev[full] * np.sqrt(kept / np.maximum(kept - 1, 1))
+    v = (1.4826 * float(np.median(np.abs(scaled)))) ** 2
     pair = full[:-1] & full[1:] & (np.arange(dev.size - 1) % m != m - 1)
     neighbours = correlation(dev[:-1][pair], dev[1:][pair]) if pair.sum() > 2 else 0.0
     return np.where(have, v / np.maximum(periods, 1), np.inf), neighbours

@@ -119,9 +119,7 @@ class CycleSignals:
         """The signals at cycle times `u`; the motor angle is the measured one when given."""
         u = np.asarray(u, dtype=float)
         j, j1, w = self.grid.weights(u)
-
-        def read(v: np.ndarray | None) -> np.ndarray | None:
-            return None if v is None else v[j] * (1.0 - w) + v[j1] * w
+        read = self._reader(j, j1, w)
 
         if theta_measured is None:
             period = self.grid.period
@@ -147,6 +145,28 @@ class CycleSignals:
                        factor * load + read(self.rest), factor, np.where(motoring, load, 0.0),
                        np.where(motoring, 0.0, load), None if payload is None else factor * payload,
                        None if static is None else factor * static, self)
+
+    def _reader(self, j: np.ndarray, j1: np.ndarray, w: np.ndarray):
+        """Values between the rows: a cubic through four rows (Catmull-Rom, exact for quadratics,
+        no wider than the rows around) on an even grid, so that a trace denser than the cycle
+        follows its curvature; linear on an uneven one."""
+        if not self.grid.uniform or self.grid.x.size < 4:
+            return lambda v: None if v is None else v[j] * (1.0 - w) + v[j1] * w
+        n = self.grid.x.size
+        jm, j2 = (j - 1) % n, (j1 + 1) % n
+        w2, w3 = w * w, w * w * w
+        cm, c0 = -0.5 * w + w2 - 0.5 * w3, 1.0 - 2.5 * w2 + 1.5 * w3
+        c1, c2 = 0.5 * w + 2.0 * w2 - 1.5 * w3, -0.5 * w2 + 0.5 * w3
+
+        def read(v: np.ndarray | None) -> np.ndarray | None:
+            if v is None:
+                return None
+            cubic = cm * v[jm] + c0 * v[j] + c1 * v[j1] + c2 * v[j2]
+            # between two equal rows (a rest, a constant load) the value is theirs: a cubic
+            # would ring there, and a speed of −1e-9 at rest would turn the power flow
+            return np.where(v[j] == v[j1], v[j], cubic)
+
+        return read
 
     def resonance(self, f: float, zeta: float) -> np.ndarray:
         """(G − 1) α_m on a uniform grid of one period, G(s) = ω_r²/(s² + 2ζω_r s + ω_r²): the
