@@ -205,9 +205,6 @@ def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,
                                "columns " + ", ".join(f"{axis}.{q}" for q in REQUIRED),
                                "no " + ", ".join(f"{axis}.{q}" for q in missing))
         omega, tau = cols["omega"], cols["tau"]
-        if not np.any(omega):  # the K–A plane scales by ω_peak
-            raise KaplaneError(origin, f"column {axis}.omega",
-                               "a speed that is not zero in every sample", "zero throughout")
         if "alpha" in cols:
             alpha = cols["alpha"]
             scale = max(float(np.max(np.abs(alpha))), 1e-12)
@@ -324,15 +321,20 @@ def load_cycle(path: str | os.PathLike) -> LoadCycle:
     """A cycle from a CSV file, or from a YAML manifest that points at one (`data:`).
 
     A CSV with a manifest of the same stem beside it that names it is read through the manifest.
+    An axis that never moves is refused: the K–A plane scales by its peak speed.
     """
     path = Path(path)
-    if path.suffix.lower() in (".yaml", ".yml"):
-        return _load_manifest(path)
-    manifest = _manifest_beside(path)
+    manifest = path if path.suffix.lower() in (".yaml", ".yml") else _manifest_beside(path)
     if manifest is not None:
-        return _load_manifest(manifest)
-    cols, lines = read_csv_table(path)
-    return build_cycle(path.stem, cols["t"], cols, origin=str(path), lines=lines)
+        cycle = _load_manifest(manifest)
+    else:
+        cols, lines = read_csv_table(path)
+        cycle = build_cycle(path.stem, cols["t"], cols, origin=str(path), lines=lines)
+    for a in cycle.axes:
+        if not np.any(a.omega):
+            raise KaplaneError(str(path), f"column {a.name}.omega",
+                               "a speed that is not zero in every sample", "zero throughout")
+    return cycle
 
 
 def _manifest_beside(csv_path: Path) -> Path | None:

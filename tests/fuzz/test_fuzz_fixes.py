@@ -93,15 +93,14 @@ T = np.linspace(0.0, 0.3, 4)
 
 
 @pytest.mark.parametrize("columns, words", [
-    ({"a.omega": np.zeros(4), "a.tau": np.ones(4)}, "column a.omega: expected a speed that is "
-                                                    "not zero in every sample"),
     ({"a.omega": np.ones(4), "a.tau": np.array([1, 1, 2e-311, 1])},
      "line 3, column a.tau: expected 0 or a number of magnitude 1e-100 to 1e+09"),
     ({"a.omega": np.ones(4) * 2e9, "a.tau": np.ones(4)}, "line 1, column a.omega"),
     ({"=cmd|' /C calc'!A0.omega": np.ones(4), "=cmd|' /C calc'!A0.tau": np.ones(4)}, "formula"),
     ({"a\x1b.omega": np.ones(4), "a\x1b.tau": np.ones(4)}, "printable"),
-], ids=["never moves", "subnormal", "beyond 1e9", "formula axis", "escape in axis"])
+], ids=["subnormal", "beyond 1e9", "formula axis", "escape in axis"])
 def test_degenerate_cycle_values(columns, words):
+    """What would break the engine is refused wherever a cycle is built."""
     with pytest.raises(KaplaneError) as info:
         build_cycle("c", T, columns, origin="c.csv", lines=np.arange(1, 5))
     assert words in str(info.value) and no_controls(str(info.value))
@@ -132,3 +131,11 @@ def test_a_unit_overflowing_a_manifest_or_trace_value_is_refused_by_line(tmp_pat
             load_cycle(tmp_path / "c.yaml")
         with pytest.raises(KaplaneError, match=r"t.csv: line 6, column a.omega_m: expected a fin"):
             load_trace(tmp_path / "t.csv", units={"a.omega_m": "krpm"})
+
+
+def test_a_cycle_file_whose_axis_never_moves(tmp_path):
+    """Built (mechanics may compute holding torques at rest), but not loaded for sizing."""
+    (tmp_path / "still.csv").write_text("t,a.omega,a.tau\n0,0,1\n1,0,1\n2,0,1\n3,0,1\n")
+    with pytest.raises(KaplaneError, match=r"still.csv: column a.omega: expected a speed that is "
+                                           r"not zero in every sample, found zero throughout"):
+        load_cycle(tmp_path / "still.csv")
