@@ -238,3 +238,31 @@ def test_a_save_keeps_the_files_mode(tmp_path):
     editor.apply(SetField("pds", 0, "price", 420))
     editor.save()
     assert stat.S_IMODE(path.stat().st_mode) == 0o640 and "price: 420" in path.read_text()
+
+
+def test_random_edit_sequences_keep_the_comments_between_entries():
+    """Sets, removed fields, duplicates and deletes in any order: the text reads back as the
+    edited catalogue (checked by `text()`), and no comment outside an entry is lost."""
+    import random
+
+    rng = random.Random(10)
+    kept = ["# --- motors", "# a second motor", "# --- gearboxes", "# the last one",
+            "# end of the catalogue", "# A heavily commented", "# the catalogue's name"]
+    for _ in range(40):
+        editor = CatalogEditor.load(COMMENTED)
+        for _ in range(rng.randint(1, 5)):
+            section = rng.choice(("pds", "transmissions"))
+            n = len(editor.doc[section])
+            pick = rng.random()
+            try:
+                if pick < 0.4:
+                    editor.apply(SetField(section, rng.randrange(n), rng.choice(
+                        ("price", "notes", "source", "T2max", "name")), rng.choice((None, "x", 3))))
+                elif pick < 0.7:
+                    editor.apply(editor.duplicate(section, rng.randrange(n)))
+                elif n > 1:
+                    editor.apply(DeleteEntry(section, rng.randrange(n)))
+            except KaplaneError:
+                pass
+        text = editor.text()
+        assert [c for c in kept if c not in text] == [], editor.history
