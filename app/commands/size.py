@@ -8,8 +8,9 @@ import json
 import math
 import sys
 
-from app.commands.common import add_study_arguments, load_sizing
+from app.commands.common import add_study_arguments, load_inputs
 from app.engine.export import SORTS
+from app.engine.study import size_study
 from app.model.errors import KaplaneError
 
 SORT_HELP = ("order of the pairs within the feasible and the infeasible ones: margin = worst "
@@ -56,7 +57,8 @@ def run(args: argparse.Namespace) -> int:
         raise KaplaneError("--json", None, "--json alone or --format json",
                            f"--format {args.format} as well")
     output = "json" if args.json else args.format or "text"
-    sizing = load_sizing(args)
+    cycle, catalog = load_inputs(args)
+    sizing = size_study(cycle, catalog, args.efficiency_mode, only=args.ideal)
     names = [a.name for a in sizing.axes]
     for name in args.axis or ():
         if name not in names:

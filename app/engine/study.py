@@ -17,8 +17,10 @@ from app.model.cycle import AxisCycle, LoadCycle
 
 @dataclass(frozen=True)
 class AxisSizing:
-    """One axis: its statistics, the K–A analysis of every PDS, and every pair ideal and real;
-    `dynamic` are the statistics of the dynamic part alone when the cycle gives τ_l,static."""
+    """One axis: its statistics, the K–A analysis of every PDS, and every pair ideal and real
+    (one of the two is None when the study was asked for the other alone, `size_study`'s
+    `only`); `dynamic` are the statistics of the dynamic part alone when the cycle gives
+    τ_l,static."""
 
     name: str
     axis: AxisCycle
@@ -26,11 +28,15 @@ class AxisSizing:
     dynamic: CycleStats | None
     optima: Optima
     pds: PdsAnalysis
-    ideal: PairTable
-    real: PairTable
+    ideal: PairTable | None
+    real: PairTable | None
 
     def table(self, ideal: bool) -> PairTable:
-        return self.ideal if ideal else self.real
+        table = self.ideal if ideal else self.real
+        if table is None:
+            raise ValueError(f"axis {self.name} was sized without its "
+                             f"{'ideal' if ideal else 'real'} pairs")
+        return table
 
 
 @dataclass(frozen=True)
@@ -60,8 +66,9 @@ class AxisStats:
 
 def size_axis(cycle: LoadCycle, axis: AxisCycle, axis_stats: AxisStats, catalog: Catalog,
               pds: PdsArrays, trs: TransmissionArrays, mode: EfficiencyMode,
-              sample_checks: bool) -> AxisSizing:
-    """The PDS analysis and both pair tables of one axis, from its statistics."""
+              sample_checks: bool, only: bool | None = None) -> AxisSizing:
+    """The PDS analysis and both pair tables of one axis (or the ideal or the real one alone,
+    `only` True or False), from its statistics."""
     weights = cycle.weights
     stats = axis_stats.mixed
     opt = optima(stats)
@@ -76,8 +83,10 @@ def size_axis(cycle: LoadCycle, axis: AxisCycle, axis_stats: AxisStats, catalog:
     return AxisSizing(
         name=axis.name, axis=axis, stats=stats, dynamic=axis_stats.dynamic, optima=opt,
         pds=analyse_pds(stats, pds, opt),
-        ideal=evaluate_pairs(axis, weights, stats, pds, trs, True, mode, checks(True)),
-        real=evaluate_pairs(axis, weights, stats, pds, trs, False, mode, checks(False)),
+        ideal=None if only is False else evaluate_pairs(axis, weights, stats, pds, trs, True, mode,
+                                                        checks(True)),
+        real=None if only is True else evaluate_pairs(axis, weights, stats, pds, trs, False, mode,
+                                                      checks(False)),
     )
 
 
@@ -91,9 +100,10 @@ def study_stats(cycle: LoadCycle) -> tuple[AxisStats, ...]:
 
 
 def size_study(cycle: LoadCycle, catalog: Catalog, mode: EfficiencyMode = "power-flow",
-               stats: tuple[AxisStats, ...] | None = None) -> Sizing:
-    """Size every axis of `cycle` against `catalog` (SPEC §2-§7, E1-E5, E8, E9); `stats` are
-    `study_stats(cycle)` when the caller has them already."""
+               stats: tuple[AxisStats, ...] | None = None, only: bool | None = None) -> Sizing:
+    """Size every axis of `cycle` against `catalog` (paper §2-§7, E1-E5, E8, E9); `stats` are
+    `study_stats(cycle)` when the caller has them already. `only` True or False evaluates the
+    ideal or the catalogue's transmissions alone: half the work, for a view that shows one."""
     stats = study_stats(cycle) if stats is None else stats
     names = [s.mixed.axis for s in stats]
     if tuple(names) != cycle.axis_names:
@@ -103,7 +113,7 @@ def size_study(cycle: LoadCycle, catalog: Catalog, mode: EfficiencyMode = "power
     trs = TransmissionArrays.of(catalog.transmissions)
     checks = any(needs_sample_checks(p) for p in catalog.pds)
     return Sizing(cycle, catalog, mode,
-                  tuple(size_axis(cycle, a, s, catalog, pds, trs, mode, checks)
+                  tuple(size_axis(cycle, a, s, catalog, pds, trs, mode, checks, only)
                         for a, s in zip(cycle.axes, stats)))
 
 
@@ -223,7 +233,7 @@ def ratio_spans(axis: AxisSizing, exact: bool = False,
     slice [start, end) of them inside its ideal-ratio interval (§6); empty for an empty one."""
     lo = (axis.pds.ratio_min_exact if exact else axis.pds.ratio_min)[pds]
     hi = (axis.pds.ratio_max_exact if exact else axis.pds.ratio_max)[pds]
-    ratios = np.unique(axis.real.ratio)
+    ratios = np.unique((axis.ideal if axis.real is None else axis.real).ratio)
     start = np.searchsorted(ratios, np.where(np.isnan(lo), np.inf, lo), "left")
     end = np.searchsorted(ratios, np.where(np.isnan(hi), -np.inf, hi), "right")
     return ratios, start, np.maximum(end, start)
