@@ -1,6 +1,6 @@
 """Every PDS × transmission pair of one axis at once: motor-shaft requirements and margins.
 
-Closed forms over the per-axis statistics, no loop over samples (SPEC §4, §7, E2, E4). With
+Closed forms over the per-axis statistics, no loop over samples (paper §2, §4; E2, E4). With
 c = 1/η (forward) or η_r (reverse, E2), u = i_t² (J_m + J_t) and the sums of `stats`:
 
     i² τ_m,rms² = S_ττ,f/η² + η_r² S_ττ,r + 2u (S_τα,f/η + η_r S_τα,r) + u² α_rms²     (6), (15)
