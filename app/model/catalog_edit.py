@@ -103,20 +103,26 @@ def file_digest(path: Path) -> str | None:
         return None
 
 
-def _round_trip(text: str):
-    """A ruamel.yaml round-trip reader/writer laid out like `text` (indents guessed from it,
-    quotes kept, no line re-wrapped)."""
-    from ruamel.yaml import YAML
-    from ruamel.yaml.util import load_yaml_guess_indent
+#: A key with no value on its line, then (past blank and comment lines) the first line of its
+#: value: a nested key (its indent is the mapping indent) or a list item (the dash's offset).
+_NESTED_KEY = re.compile(r"^( *)[^\s#-][^:#\n]*:[ \t]*(?:#.*)?\n(?:[ \t]*(?:#.*)?\n)*( +)[^\s#-]",
+                         re.MULTILINE)
+_NESTED_ITEM = re.compile(r"^( *)[^\s#-][^:#\n]*:[ \t]*(?:#.*)?\n(?:[ \t]*(?:#.*)?\n)*( *)- ",
+                          re.MULTILINE)
 
-    _, sequence, offset = load_yaml_guess_indent(text)
-    match = re.search(r"^[^\s#-][^:#]*:[ \t]*(?:#.*)?\n(?:[ \t]*(?:#.*)?\n)*( +)[^\s#-]", text,
-                      re.MULTILINE)
+
+def _round_trip(text: str):
+    """A ruamel.yaml round-trip reader/writer laid out like `text` (indents read off it, quotes
+    kept, no line re-wrapped)."""
+    from ruamel.yaml import YAML
+
+    key, item = _NESTED_KEY.search(text), _NESTED_ITEM.search(text)
+    mapping = len(key.group(2)) - len(key.group(1)) if key else 2
+    offset = len(item.group(2)) - len(item.group(1)) if item else 2
     rt = YAML(typ="rt")
     rt.preserve_quotes = True
     rt.width = 4096
-    rt.indent(mapping=len(match.group(1)) if match else 2, sequence=sequence or 2,
-              offset=offset or 0)
+    rt.indent(mapping=mapping, sequence=offset + 2, offset=offset)
     return rt
 
 
