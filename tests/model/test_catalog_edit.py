@@ -1,4 +1,5 @@
-"""Catalogue edits: values change as the loader reads them, undo/redo restore them, saves round-trip."""
+"""Catalogue edits: values change as the loader reads them, undo/redo restore them, saves
+round-trip."""
 
 import difflib
 import shutil
