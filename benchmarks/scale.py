@@ -115,12 +115,13 @@ def write_long_cycle(path: Path, seconds: float = 3600.0, rate: float = 1000.0) 
 
 
 def engine_seconds(cycle_path: Path, catalog_path: Path) -> float:
-    """`size_study` alone on inputs loaded beforehand: best of two."""
+    """`size_study` alone on inputs loaded beforehand, the catalogue's transmissions as `size`
+    evaluates them: best of two."""
     cycle, catalog = load_cycle(cycle_path), load_catalog(catalog_path)
     best = np.inf
     for _ in range(2):
         start = time.perf_counter()
-        size_study(cycle, catalog)
+        size_study(cycle, catalog, only=False)
         best = min(best, time.perf_counter() - start)
     return best
 
@@ -138,6 +139,15 @@ def row(name: str, result: Run, engine: float, targets: list[tuple[str, float, f
           + ("" if result.ok else "  FAILED"))
     for text in shown:
         print(f"{'':<48}target {text}")
+
+
+def stream_row(fmt: str, cycle: str, catalog: Path, pairs: int, engine: float, work: Path) -> None:
+    """`size --format FMT`: every pair streamed, its rate end to end and its peak memory."""
+    r = run(["size", "--format", fmt, "--cycle", cycle, "--catalog", str(catalog)], work)
+    rate = pairs / r.seconds
+    row(f"  same: size --format {fmt} ({pairs:,} pairs)", r, engine,
+        [("pairs/s end to end", rate, -200_000), ("peak MB", r.peak / MB, 500)],
+        f"  {rate:,.0f} pairs/s, {r.out_bytes / MB:.0f} MB out")
 
 
 def main() -> None:
@@ -165,11 +175,7 @@ def main() -> None:
             row("  same: size --json (--limit 20)", r, engine, [("time s", r.seconds, 2.0)],
                 f"  {r.out_bytes / MB:.1f} MB out")
             for fmt in ("jsonl", "csv"):
-                r = run(["size", "--format", fmt, "--cycle", cycle, "--catalog", str(wide)], work)
-                rate = pairs / r.seconds
-                row(f"  same: size --format {fmt} ({pairs:,} pairs)", r, engine,
-                    [("pairs/s end to end", rate, -200_000), ("peak MB", r.peak / MB, 500)],
-                    f"  {rate:,.0f} pairs/s, {r.out_bytes / MB:.0f} MB out")
+                stream_row(fmt, cycle, wide, pairs, engine, work)
         if "many" in only:
             many = work / "issue-9990x10.yaml"
             write_catalog(many, 9_990, 10, 2)
@@ -190,11 +196,7 @@ def main() -> None:
             r = run(["size", "--json", "--cycle", cycle, "--catalog", str(deep)], work)
             row("  same: size --json (issue: killed at 600 s)", r, engine,
                 [("time s", r.seconds, 2.0)], f"  {r.out_bytes / MB:.2f} MB out")
-            r = run(["size", "--format", "jsonl", "--cycle", cycle, "--catalog", str(deep)], work)
-            rate = pairs / r.seconds
-            row(f"  same: size --format jsonl ({pairs:,} pairs)", r, engine,
-                [("pairs/s end to end", rate, -200_000), ("peak MB", r.peak / MB, 500)],
-                f"  {rate:,.0f} pairs/s")
+            stream_row("jsonl", cycle, deep, pairs, engine, work)
         if "long" in only:
             long_cycle = work / "hour-1khz.csv"
             write_long_cycle(long_cycle)
