@@ -14,8 +14,9 @@ from app.model.files import refuse_inputs
 MAX_SAMPLES = 5_000_000
 #: Parameters without a neutral default, beyond each effect's nonlinear ones.
 REQUIRED = {"cogging": ("amplitude",), "delay": ("d",)}
-#: Nonlinear parameters with a default (Coulomb's smoothing speed: 1 % of the peak speed).
-DEFAULTED = ("omega_e",)
+#: Nonlinear parameters with a default (Coulomb's smoothing speed, 1 % of the peak speed, and
+#: its shape, tanh).
+DEFAULTED = ("omega_e", "shape")
 
 
 def add_parser(sub) -> None:

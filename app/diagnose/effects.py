@@ -71,6 +71,8 @@ class Effect:
     torque: ClassVar[bool] = True
     #: Names of the nonlinear parameters, found by scans.
     nonlinear: ClassVar[tuple[str, ...]] = ()
+    #: Those of them that take discrete values (tried, never refined or differentiated).
+    discrete: ClassVar[tuple[str, ...]] = ()
     #: Effects it is a refinement of, which must be in the model first (Stribeck friction is
     #: extra friction at low speed on top of Coulomb's).
     requires: ClassVar[tuple[str, ...]] = ()
@@ -88,6 +90,11 @@ class Effect:
     @property
     def params(self) -> tuple[ParamSpec, ...]:
         raise NotImplementedError
+
+    def alternatives(self, nl: Mapping[str, float]) -> list[dict[str, float]]:
+        """The same nonlinear values with each other discrete choice (refitting a complete model
+        may prefer another shape than the one chosen alone)."""
+        return [dict(nl)]
 
     def defaults(self, source: CycleSignals) -> dict[str, float]:
         """Values of nonlinear parameters a user may leave out (the synthesiser's)."""
@@ -129,7 +136,7 @@ class Effect:
                                                                                np.ndarray]:
         """The inverse of `report`: nonlinear values and coefficients q from user parameters."""
         linear = [p.name for p in self.params if p.name not in self.nonlinear and not p.derived]
-        nl = {n: float(values[n]) for n in self.nonlinear}
+        nl = {n: float(values[n]) for n in self.nonlinear if n in values}
         return nl, np.array([float(values.get(n, 0.0)) for n in linear])
 
     def contribution(self, sig: Signals, values: Mapping[str, float]) -> np.ndarray:
@@ -208,15 +215,20 @@ class Coulomb(Sided):
               "reversal (pre-sliding)."
     signature = "A step of ±F_c that flips with the sign of the speed, largest at constant speed."
     follows = "the sign of the speed"
-    nonlinear = ("omega_e",)
+    nonlinear = ("omega_e", "shape")
+    discrete = ("shape",)
     main = "F_c"
+    #: The pre-sliding shapes tried: tanh(x), and (2/π) atan(x), which nears ±1 more slowly.
+    SHAPES = (np.tanh, lambda x: (2.0 / np.pi) * np.arctan(x))
 
     @property
     def params(self):
         return (ParamSpec("F_c", "N*m", f"friction torque at the {self.shaft()}",
                           "0 … τ_max of the PDS (referred to that shaft)"),
                 ParamSpec("omega_e", "rad/s", "smoothing speed of the reversal, "
-                          "F_c tanh(ω/ω_ε)", "0.01 … 20 % of the peak speed"),
+                          "F_c s(ω/ω_ε)", "0.01 … 20 % of the peak speed"),
+                ParamSpec("shape", "1", "the reversal's shape s: 0 tanh, 1 (2/π) atan",
+                          "0 or 1"),
                 self.derived_spec("N*m"))
 
     def nl_bounds(self, sig):
@@ -224,18 +236,22 @@ class Coulomb(Sided):
         return {"omega_e": (SMOOTHING_SPAN[0] * ref, SMOOTHING_SPAN[1] * ref)}
 
     def defaults(self, source):
-        return {"omega_e": SIGN_SMOOTHING * self.speed_ref(source)}
+        return {"omega_e": SIGN_SMOOTHING * self.speed_ref(source), "shape": 0.0}
+
+    def alternatives(self, nl):
+        return [dict(nl, shape=float(k)) for k in range(len(self.SHAPES))]
 
     def nl_grid(self, sig, residual):
         lo, hi = self.nl_bounds(sig)["omega_e"]
-        return [{"omega_e": float(w)} for w in np.geomspace(lo, hi, 12)]
+        return [{"omega_e": float(w), "shape": float(k)} for k in range(len(self.SHAPES))
+                for w in np.geomspace(lo, hi, 12)]
 
     def shape(self, sig, nl):
-        return np.tanh(self.speed(sig) / nl["omega_e"])[:, None]
+        s = self.SHAPES[int(nl.get("shape", 0))]
+        return s(self.speed(sig) / nl["omega_e"])[:, None]
 
     def bounds(self, sig):
         return np.array([0.0]), np.array([sig.source.tau_ref * self.scale(sig.source)])
-
 
 class Viscous(Sided):
     id = "viscous"
@@ -440,6 +456,7 @@ class Cogging(Effect):
                         "period the motor crosses at least 3 times"),
               ParamSpec("phase", "rad", "phase at angle 0", "−π … π"))
     nonlinear = ("order",)
+    discrete = ("order",)
 
     def nl_grid(self, sig, residual):
         """The three orders with most residual power: the residual binned by motor angle (mod

@@ -153,7 +153,7 @@ class AxisProblem:
         jac, nl_index = [x], []
         for ti, (e, nl) in enumerate(terms):
             for name in nl:
-                if name == "order":
+                if name in e.discrete:
                     continue
                 jac.append(self._derivative(terms, q, slices, kept, ti, name, sig, x)[:, None])
                 nl_index.append((ti, name))
@@ -189,7 +189,7 @@ class AxisProblem:
         lowers the error."""
         ti = index % len(terms)
         e, nl = terms[ti]
-        names = [n for n in nl if n != "order"]
+        names = [n for n in nl if n not in e.discrete]
         if e.shift or not names:
             return terms
         span = e.nl_bounds(self.signals(0.0))
@@ -216,10 +216,13 @@ class AxisProblem:
         return terms
 
     def polish(self, terms: list[Term]) -> list[Term]:
-        """Every term's continuous nonlinear parameters refined with all the others in (a
-        smoothing speed scanned before a later effect came in is refitted with it)."""
+        """Every term's nonlinear parameters refitted with all the others in (a smoothing speed
+        or shape chosen before a later effect came in is chosen again with it)."""
         for ti in range(len(terms)):
-            terms = self.refine(terms, index=ti)
+            e, nl = terms[ti]
+            options = [self.refine(terms[:ti] + [(e, alt)] + terms[ti + 1:], index=ti)
+                       for alt in e.alternatives(nl)]
+            terms = min(options, key=lambda t: self.fit(t, detail=False).sse)
         return terms
 
     def contribution(self, fit: Fit, ti: int) -> np.ndarray:
@@ -266,29 +269,41 @@ class AxisProblem:
         if len(grid) == 1:
             return grid[0]
         sig, residual, basis, weight = self._scan_view(base)
-        best, best_gain = None, -np.inf
-        for nl in grid:
-            gain = projection_gain(e.columns(sig, nl), basis, residual)
-            if gain > best_gain:
-                best, best_gain = nl, gain
-        if weight * best_gain < SCAN_FLOOR * self.noise ** 2 * self.n:
-            return best  # nothing there to refine
-        if e.id == "compliance" and best is not None:
+
+        def gain(nl: Mapping[str, float]) -> float:
+            return projection_gain(e.columns(sig, nl), basis, residual)
+
+        gains = [gain(nl) for nl in grid]
+        if weight * max(gains) < SCAN_FLOOR * self.noise ** 2 * self.n:
+            return grid[int(np.argmax(gains))]  # nothing there to refine
+        # the best of each discrete choice (a friction shape), refined, then the best of those
+        groups: dict[tuple, int] = {}
+        for i, nl in enumerate(grid):
+            key = tuple(nl[n] for n in e.discrete if n in nl)
+            if key not in groups or gains[i] > gains[groups[key]]:
+                groups[key] = i
+        refined = [self._refine_scan(e, grid, grid[i], gains[i], gain) for i in groups.values()]
+        return max(refined, key=gain)
+
+    def _refine_scan(self, e: Effect, grid: list[dict[str, float]], best: dict[str, float],
+                     best_gain: float, gain) -> dict[str, float]:
+        """A grid point's continuous values refined by golden section between its neighbours
+        (and a resonance's damping tried at its scanned values first)."""
+        if e.id == "compliance":
             for zeta in e.zetas:
                 nl = dict(best, zeta=zeta)
-                gain = projection_gain(e.columns(sig, nl), basis, residual)
-                if gain > best_gain:
-                    best, best_gain = nl, gain
-        for name in best or {}:
-            if name == "order":
+                g = gain(nl)
+                if g > best_gain:
+                    best, best_gain = nl, g
+        for name in best:
+            if name in e.discrete:
                 continue
             values = sorted({g[name] for g in grid} | ({best[name]} if name == "zeta" else set()))
             if name == "zeta":
                 values = sorted(set(values) | set(e.zetas))
             i = values.index(best[name])
             lo, hi = values[max(i - 1, 0)], values[min(i + 1, len(values) - 1)]
-            best = golden(lambda v: projection_gain(e.columns(sig, dict(best, **{name: v})), basis,
-                                                    residual), best, name, lo, hi)
+            best = golden(lambda v: gain(dict(best, **{name: v})), best, name, lo, hi)
         return best
 
     def _scan_view(self, base: Fit) -> tuple[Signals, np.ndarray, np.ndarray, float]:
@@ -312,18 +327,25 @@ class AxisProblem:
 
     def _scan_delay(self, terms: list[Term], base: Fit) -> dict[str, float]:
         """Gauss-Newton on the lag d: the prediction's time derivative as regressor, refitted at
-        the shifted signals (two steps, or until a step is below a microsecond)."""
+        the shifted signals; a step that does not lower the error is halved (up to 12 steps, or
+        until a step is below a microsecond)."""
         lo, hi = Delay.limits
-        d = base.delay
-        fit = base
-        for i in range(6):
+        others = [t for t in terms if not t[0].shift]
+        d, fit = base.delay, base
+        for i in range(12):
             slope = -np.gradient(self.prediction(fit), self.t)
             step = inner(slope, fit.residual) / max(inner(slope, slope), 1e-300)
-            d = float(np.clip(d + step, lo, hi))
             if i == 0 and step ** 2 * inner(slope, slope) < SCAN_FLOOR * self.noise ** 2 * self.n:
-                break  # a lag that explains nothing: one linear step is all it is worth
-            fit = self.fit([t for t in terms if not t[0].shift] + [(EFFECTS["delay"], {"d": d})],
-                           detail=False)
+                return {"d": float(np.clip(d + step, lo, hi))}  # a lag that explains nothing
+            for _ in range(5):
+                trial_d = float(np.clip(d + step, lo, hi))
+                trial = self.fit(others + [(EFFECTS["delay"], {"d": trial_d})], detail=False)
+                if trial.sse < fit.sse or fit is base and i == 0 and base.delay == trial_d:
+                    break
+                step /= 2
+            else:
+                break
+            d, fit = trial_d, trial
             if abs(step) < 1e-6:
                 break
         return {"d": d}

@@ -118,7 +118,7 @@ def evaluate(problem: AxisProblem, before: Fit, after: Fit, sigma: float) -> dic
         z = float(np.sqrt(max(w, 0.0)))
         span = after.hi[s] - after.lo[s]
         at_bound = bool(np.any((q - after.lo[s] <= 1e-6 * span) | (after.hi[s] - q <= 1e-6 * span)))
-        k = q.size + sum(1 for n in nl if n != "order")
+        k = q.size + sum(1 for n in nl if n not in e.discrete)
     n_eff = problem.n / max(after.corr_length, 1)
     ratio = max(after.sse, 1e-300) / max(before.sse, 1e-300)
     bic = float(n_eff * np.log(ratio) + k * np.log(n_eff))
