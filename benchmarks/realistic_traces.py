@@ -290,26 +290,35 @@ def motor_torque(machine: Machine, axis: str, s: np.ndarray, hidden: Sequence[Hi
             scale *= 1.0 + p["k"]
     for h in hidden:
         if h.kind == "backlash":
-            tau = backlash(tau, theta_m, omega_m, (pds.j_m + tr.j_t) * alpha_m, h.params["gap"])
+            tau = backlash(tau, theta_m, omega_m, tau_l, (pds.j_m + tr.j_t) * alpha_m,
+                           h.params["gap"])
     return scale * tau
 
 
-def backlash(tau: np.ndarray, theta_m: np.ndarray, omega_m: np.ndarray, rotor: np.ndarray,
-             gap: float) -> np.ndarray:
-    """A play of `gap` rad at the motor: after each reversal of the motor's motion the motor
-    crosses the gap carrying only its own rotor and the gearbox input (torque `rotor`)."""
-    moving = np.flatnonzero(np.abs(omega_m) > 1e-9 * max(float(np.max(np.abs(omega_m))), 1e-300))
-    if moving.size < 2:
+def backlash(tau: np.ndarray, theta_m: np.ndarray, omega_m: np.ndarray, tau_l: np.ndarray,
+             rotor: np.ndarray, gap: float) -> np.ndarray:
+    """A play of `gap` rad at the motor: after each reversal of the motor's motion and each
+    change of sign of the transmitted load torque (the teeth change flanks), the motor crosses
+    the gap carrying only its own rotor and the gearbox input (torque `rotor`)."""
+    starts = [reversals(omega_m, 1e-9) - 1, reversals(tau_l, 1e-12)]
+    events = np.unique(np.concatenate(starts))
+    if events.size == 0:
         return tau
-    direction = np.sign(omega_m[moving])
-    turns = moving[np.flatnonzero(np.diff(direction) != 0) + 1]
-    # the last turning point at or before each sample (none before the first: in contact)
-    last = np.searchsorted(turns, np.arange(tau.size), side="right") - 1
+    # the last event at or before each sample (none before the first: in contact)
+    last = np.searchsorted(events, np.arange(tau.size), side="right") - 1
     inside = np.zeros(tau.size, dtype=bool)
     have = last >= 0
-    start = turns[last[have]] - 1  # the extremum: the sample before motion resumed the other way
-    inside[have] = np.abs(theta_m[have] - theta_m[start]) < gap
+    start = events[last[have]]  # contact holds at the event's own sample, then the gap opens
+    inside[have] = (np.flatnonzero(have) > start) & (np.abs(theta_m[have] - theta_m[start]) < gap)
     return np.where(inside, rotor, tau)
+
+
+def reversals(x: np.ndarray, floor: float) -> np.ndarray:
+    """The samples where x has changed sign since its last value beyond `floor` × its peak."""
+    beyond = np.flatnonzero(np.abs(x) > floor * max(float(np.max(np.abs(x))), 1e-300))
+    if beyond.size < 2:
+        return np.zeros(0, dtype=int)
+    return beyond[np.flatnonzero(np.diff(np.sign(x[beyond])) != 0) + 1]
 
 
 # --- the recording --------------------------------------------------------------------------
@@ -438,7 +447,27 @@ def sized(machine: Machine, axis: str, s: np.ndarray, h: Hidden, size: float, si
             break
         h = scaled
         got = reach(h)
+    if abs(got - target) > 1e-3 * target and h.kind not in LIMITS:
+        h, got = bisected(h, reach, target)
     return h, got / sigma
+
+
+def bisected(h: Hidden, reach, target: float, steps: int = 60) -> tuple[Hidden, float]:
+    """The amplitude whose RMS `reach` comes closest to `target`, by bisection: for an effect
+    whose RMS grows with its amplitude by steps (backlash takes whole samples into its gap)."""
+    low, high = 0.0, abs(h.amplitude)
+    unit = h.scaled(1.0 / h.amplitude)
+    while reach(unit.scaled(high)) < target:
+        low, high = high, 2.0 * high
+    best = min(((unit.scaled(a), reach(unit.scaled(a))) for a in (low, high) if a > 0),
+               key=lambda x: abs(x[1] - target))
+    for _ in range(steps):
+        mid = 0.5 * (low + high)
+        got = reach(unit.scaled(mid))
+        if abs(got - target) < abs(best[1] - target):
+            best = (unit.scaled(mid), got)
+        low, high = (mid, high) if got < target else (low, mid)
+    return best
 
 
 def other_side(h: Hidden, ratio: float) -> Hidden:

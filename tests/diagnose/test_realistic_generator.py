@@ -121,8 +121,9 @@ def test_effect_size_in_sigma_is_what_was_asked(bench, kind, side, params):
 
 
 def test_backlash_size_is_what_it_reports(bench):
-    """The RMS of backlash moves by whole samples entering the gap, so it reaches the asked size
-    only to about one sample's share; the size it reports is then the one it has."""
+    """The RMS of backlash grows by steps (whole samples enter the gap; a gap wider than a slow
+    stretch of motion takes it all at once), so the asked size is reached as near as a step
+    allows; the size it reports is the one it has."""
     m = bench["delta-2kg"]
     s = np.linspace(0.3, 0.3 + 2.5 * m.cycle.period, 8000)
     sigma = 2e-3
@@ -130,7 +131,10 @@ def test_backlash_size_is_what_it_reports(bench):
                    "power-flow")
     c = motor_torque(m, "axis1", s, (h,)) - motor_torque(m, "axis1", s)
     assert math.sqrt(np.mean(c ** 2)) / sigma == pytest.approx(got, rel=1e-12)
-    assert got == pytest.approx(4.0, rel=0.02)
+    nominal = motor_torque(m, "axis1", s)
+    for factor in np.geomspace(0.5, 2.0, 101):  # no gap nearby comes closer to the asked size
+        c = motor_torque(m, "axis1", s, (h.scaled(factor),)) - nominal
+        assert abs(math.sqrt(np.mean(c ** 2)) / sigma - 4.0) >= abs(got - 4.0) - 1e-9
 
 
 def test_recorded_trace_is_reproducible_and_its_noise_is_the_recordings(bench):
