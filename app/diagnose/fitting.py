@@ -24,6 +24,8 @@ SCAN_SAMPLES = 20000
 #: A scan stops refining what explains less than this share of the noise variance.
 SCAN_FLOOR = 0.005
 MIN_BLOCK_FOLDS = 5
+#: The noise level is at least this share of the measured torque's RMS (its float resolution).
+NOISE_FLOOR = 1e-9
 
 Term = tuple[Effect, dict[str, float]]
 
@@ -73,7 +75,9 @@ class AxisProblem:
         self.n = y.size
         self.folds = folds_of(u, source.grid.period)
         self._signals: dict[float, Signals] = {}
-        self.noise = noise_level(y, u, source.grid.period)
+        # a noise-free trace (a constant, a simulation) is judged against its own resolution
+        self.noise = max(noise_level(y, u, source.grid.period),
+                         NOISE_FLOOR * float(np.sqrt(np.mean(y ** 2))), 1e-150)
         self._subset: np.ndarray | None = None
 
     def with_source(self, source: CycleSignals) -> "AxisProblem":

@@ -112,7 +112,7 @@ def structure_test(r: np.ndarray, u: np.ndarray, period: float, sigma: float) ->
     judged against the spread of the per-period bin means (which holds whatever colour the noise
     has; bins are widened until neighbours' spreads are nearly independent), or against σ²/n with
     fewer than `MIN_PERIODS` periods; Ljung-Box for its whiteness."""
-    sigma = max(sigma, 1e-300)
+    var = max(sigma * sigma, 1e-300)  # a noise-free trace: σ = 0
     n = r.size
     per_period = n / max(u[-1] - u[0], period) * period
     m = int(np.clip(per_period // 8, 4, 200))
@@ -127,7 +127,7 @@ def structure_test(r: np.ndarray, u: np.ndarray, period: float, sigma: float) ->
                         0.0)
         spread = _period_spread(r, k, bins, m) if k.max() + 1 >= MIN_PERIODS else None
         if spread is None:
-            var_mean = np.where(have, sigma ** 2 / np.maximum(counts, 1), np.inf)
+            var_mean = np.where(have, var / np.maximum(counts, 1), np.inf)
             break
         var_mean, neighbours = spread
         if neighbours < 0.3 or m <= 4:
@@ -136,7 +136,7 @@ def structure_test(r: np.ndarray, u: np.ndarray, period: float, sigma: float) ->
     stat = float(np.sum(mean[have] ** 2 / var_mean[have]))
     p_phase = float(chdtrc(int(have.sum()), stat))
     repeatable = max(float(np.sum(counts[have] * (mean[have] ** 2 - var_mean[have])) / n), 0.0) \
-        / sigma ** 2
+        / var
     x = r - r.mean()
     c0 = inner(x, x)
     lags = np.arange(1, min(LJUNG_BOX_LAGS, n // 4) + 1)
@@ -144,7 +144,7 @@ def structure_test(r: np.ndarray, u: np.ndarray, period: float, sigma: float) ->
         lags.size)
     q = n * (n + 2) * float(np.sum(rho ** 2 / (n - lags)))
     return StructureTest(p_phase, repeatable, float(chdtrc(lags.size, q)),
-                         float(np.mean(r ** 2)) / sigma ** 2)
+                         float(np.mean(r ** 2)) / var)
 
 
 def _period_spread(r: np.ndarray, k: np.ndarray, bins: np.ndarray,

@@ -120,7 +120,8 @@ def diagnose(cycle: LoadCycle, catalog: Catalog, pds_id: str, tr_id: str, trace:
     sources = {a: CycleSignals(cycle.axis(a), grid, pds, tr, mode) for a in trace.axis_names}
     alignment = align_trace(trace.t, {a: trace.axis(a).omega_m for a in sources}, grid,
                             {a: s.omega_m for a, s in sources.items()},
-                            {a: s.alpha_m for a, s in sources.items()})
+                            {a: s.alpha_m for a, s in sources.items()},
+                            origin=trace.source or trace.name)
     u = alignment.cycle_time(trace.t)
     scale = alignment.cycle_period / alignment.period
 

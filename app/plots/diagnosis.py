@@ -108,7 +108,7 @@ def verdict_lines(r: AxisResult) -> list[str]:
         out.append(f"ambiguous: {', '.join(g.effects)} — {g.evidence}; {g.kept} kept in the "
                    f"working model, not credited; to separate them: {g.separating_motion}")
     if r.unexplained:
-        out.append(f"structured residual left unexplained ({r.final.repeatable:.2f}σ² repeats "
+        out.append(f"structured residual left unexplained ({r.final.repeatable:.3g}σ² repeats "
                    f"every period): {r.where}")
     if r.nothing_missing:
         out.append(f"nothing significant missing: the residual is at the noise level (its "

@@ -212,3 +212,46 @@ def test_trace_speeds_times_1e300_overflowing_the_alignment(tmp_path):
     refused(kaplane("diagnose", "--pds", "PDS4", "--transmission", "G9", "--measured",
                     trace_file(tmp_path, "huge.csv", 1e300, 8.0)),
             "huge.csv: line 3, column axis1.omega_m", "magnitude 1e-100 to 1e+09")
+
+
+@pytest.fixture(scope="module")
+def noise_free(tmp_path_factory) -> Path:
+    """A synthetic trace of the default study with no noise at all."""
+    path = tmp_path_factory.mktemp("diagnose") / "clean.csv"
+    succeeded(kaplane("synth", "--pds", "PDS4", "--transmission", "G9", "--periods", "2",
+                      "--rate", "500", "--noise", "0", "--speed-noise", "0", "-o", path))
+    return path
+
+
+def test_trace_whose_torque_is_exactly_constant(noise_free, tmp_path):
+    # the structure test divided by a zero noise level; now judged against the resolution
+    lines = noise_free.read_text().splitlines()
+    header = [i for i, line in enumerate(lines) if line.startswith("t,")][0]
+    names = lines[header].split(",")
+    rows = []
+    for line in lines[header + 1:]:
+        cells = line.split(",")
+        rows.append(",".join("0.5" if n.endswith("tau_m") else c for n, c in zip(names, cells)))
+    path = tmp_path / "constant.csv"
+    path.write_text("\n".join(lines[: header + 1] + rows) + "\n")
+    out = succeeded(kaplane("diagnose", "--pds", "PDS4", "--transmission", "G9",
+                           "--measured", path, "--json"))
+    doc = json.loads(out)
+    assert all(a["noise"] > 0 for a in doc["axes"].values())
+
+
+def test_add_compliance_on_any_trace(noise_free):
+    # a documented effect that could never be added (KeyError 'f_r'): added when the trace shows
+    # a resonance line, else left out of the model with the rest of the diagnosis intact
+    out = succeeded(kaplane("diagnose", "--pds", "PDS4", "--transmission", "G9",
+                           "--measured", noise_free, "--add", "compliance", "--json"))
+    assert set(json.loads(out)["axes"]) == {"axis1", "axis2", "axis3"}
+
+
+def test_no_float_noise_in_the_diagnosis_of_a_noise_free_trace(noise_free):
+    # a gain or a parameter below its own resolution shows as 0, never as 7.11e-19
+    out = succeeded(kaplane("diagnose", "--pds", "PDS4", "--transmission", "G9",
+                           "--measured", noise_free))
+    for line in out.splitlines():
+        if " gain " in line:
+            assert "e-1" not in line.split(" gain ")[1].split()[0], line

@@ -11,7 +11,7 @@ from app.diagnose.synth import Hidden, SynthSettings, synthesize
 from app.model.catalog import load_catalog
 from app.model.cycle import load_cycle
 from app.model.measurement import load_trace, write_trace
-from app.plots.diagnosis import margin_lines
+from app.plots.diagnosis import effect_name, margin_lines
 from app.tui.screens.diagnose import DiagnoseScreen
 from app.tui.screens.dialogs import ErrorDialog
 from app.tui.screens.files import FilePicker
@@ -256,5 +256,6 @@ def test_measured_on_the_command_line_with_its_column_names_and_units(study, tmp
             # the screen's pair is the axis's best; the same diagnosis of the SI file for it
             same = direct(study, si, pair=app.screen.pair).axis("x")
             assert f"RMS model {same.model_figures.rms:.4g} N*m" in status(app)
-            assert row_keys(app)[0] == f"candidate:{same.result.candidates[0].effect}"
+            assert row_keys(app)[0] == "candidate:" + effect_name(
+                same.result.candidates[0].effect, same.result.candidates[0].placement)
     asyncio.run(main())
