@@ -113,3 +113,40 @@ def test_zero_model_torque_and_a_direct_joint_sensor(bench):
     x = np.column_stack((np.tanh(omega / eps), omega, np.ones_like(omega)))
     best = a.measured - x @ np.linalg.lstsq(x, a.measured, rcond=None)[0]
     assert r.ladder[-1].rms <= 1.01 * float(np.sqrt(np.mean(best ** 2)))
+
+
+def test_one_verdict_over_the_benchmark_smoke_cases():
+    # the benchmark's own small plan: on every axis the ladder is the added and the selected
+    # effects, each selected one passed every rule, an ambiguous group's kept effect is not in it
+    from benchmarks.diagnose_realistic import smoke
+
+    for case, scores, d in smoke():
+        for a in d.axes:
+            consistent(a.result)
+
+
+def test_no_false_alarm_on_controls_it_did_not_make(bench):
+    # no hidden effect, over machines, noise colours, jitter, dropped samples and a period
+    # error: nothing selected, nothing ambiguous, no structure called unexplained (the benchmark
+    # holds the ≥ 100-trace rate; this is its fast part, run on every change)
+    catalog, ms = bench
+    rng = np.random.default_rng(9300)
+    alarms = []
+    names = ["belt", "ball-screw", "indexing-table", "lift", "joint", "delta-2kg"]
+    for k in range(36):
+        name = names[k % len(names)]
+        m = ms[name]
+        periods = float(rng.uniform(3.0, 5.0))
+        rec = Recording(rate=1000.0, samples=int(periods * m.cycle.period * 1000), seed=9300 + k,
+                        noise=float(rng.uniform(1e-3, 5e-3)), rho=float(rng.choice([0, 0.5, 0.9])),
+                        start=float(rng.uniform(0, 2)), jitter=float(rng.uniform(0, 0.3)),
+                        dropped=float(rng.choice([0, 0.01])),
+                        period_error=float(rng.uniform(-1e-4, 1e-4)))
+        made = record(m, {}, rec)
+        d = diagnose(m.cycle, catalog, m.pds.id, m.transmission.id, made.trace)
+        for a in d.axes:
+            r = a.result
+            consistent(r)
+            if r.selected or r.ambiguous or r.unexplained:
+                alarms.append((name, a.axis, r.selected, r.unexplained))
+    assert not alarms, alarms
