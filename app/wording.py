@@ -17,3 +17,8 @@ def figure(value: float, digits: int = 3) -> str:
     text = f"{value:.{digits}g}"
     rounded = float(text)
     return text if not math.isfinite(rounded) or abs(rounded) < 10 ** digits else f"{rounded:,.0f}"
+
+
+def axis_label(name: str) -> str:
+    """"axis x" for an axis named x, but "axis1" for one named axis1 (never "axis axis1")."""
+    return name if name.lower().startswith("axis") else f"axis {name}"

@@ -82,11 +82,6 @@ def run(args: argparse.Namespace) -> int:
 
         out = args.write_corrected
         refuse_inputs((out, out.with_suffix(".yaml")), study_files(args), "--write-corrected")
-    if args.write_corrected:
-        from app.model.files import refuse_inputs
-
-        out = args.write_corrected
-        refuse_inputs((out, out.with_suffix(".yaml")), study_files(args), "--write-corrected")
     cycle, catalog = load_inputs(args)
     trace = trace_reading(args).load(args.measured)
     added = _added(args.add, trace.axis_names)
@@ -215,12 +210,14 @@ def print_diagnosis(d, margins=None) -> None:
     from app.plots.diagnosis import (PHASE_HEADER, candidate_mark, figures_text, gain_text,
                                      heading, ladder_text, margin_lines, param_text, phase_lines,
                                      side_text, verdict_lines)
+    from app.wording import axis_label
 
     print(heading(d))
     for a in d.axes:
         r = a.result
         f = r.figures
-        print(f"\naxis {a.axis}: model {figures_text(a.model_figures)}; noise {r.noise:.3g} N*m")
+        print(f"\n{axis_label(a.axis)}: model {figures_text(a.model_figures)}; "
+              f"noise {r.noise:.3g} N*m")
         if r.added:
             print(f"  with {', '.join(x.effect for x in r.added)}: RMS {f.rms:.4g} N*m, "
                   f"R² {f.r2:.5f}")

@@ -24,6 +24,8 @@ SCAN_SAMPLES = 20000
 #: A scan stops refining what explains less than this share of the noise variance.
 SCAN_FLOOR = 0.005
 MIN_BLOCK_FOLDS = 5
+#: A torque lag shorter than this many sample steps is the alignment's, not the drive's.
+MIN_LAG_STEPS = 0.5
 #: The noise level is at least this share of the measured torque's RMS (its float resolution).
 NOISE_FLOOR = 1e-9
 

@@ -12,6 +12,7 @@ from scipy.special import chdtrc
 
 from app.diagnose.linalg import correlation, inner
 from app.diagnose.signals import CycleSignals, Signals
+from app.wording import axis_label
 
 #: A residual is structured when its repeatable part is significant (p below this) …
 STRUCTURE_P = 1e-3
@@ -236,9 +237,10 @@ def describe(axis: str, rows: Sequence[PhaseRow], residual: np.ndarray, sig: Sig
     """Where a residual sits, in one sentence: the phase holding most more of the squared error
     than of the time, and what the residual follows."""
     if not rows:
-        return f"axis {axis}: no samples"
+        return f"{axis_label(axis)}: no samples"
     top = max(rows, key=lambda r: r.error_share - r.time_share)
-    text = f"axis {axis}: {100 * top.error_share:.0f} % of the squared error is in the {top.phase}"
+    text = (f"{axis_label(axis)}: {100 * top.error_share:.0f} % of the squared error is in the "
+            f"{top.phase}")
     text += " phases" if top.phase != "reversal" else "s of speed"
     text += f" ({100 * top.time_share:.0f} % of the time)"
     moving = np.abs(sig.omega_m) > STILL * sig.source.omega_ref

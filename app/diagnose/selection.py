@@ -11,7 +11,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from app.diagnose.effects import Delay, Effect
-from app.diagnose.fitting import AxisProblem, Fit, columns, delay_column
+from app.diagnose.fitting import MIN_LAG_STEPS, AxisProblem, Fit, columns, delay_column
 from app.diagnose.linalg import cross, inner, project
 
 #: An effect must lower the held-out mean-square error by this share of the noise variance …
@@ -107,7 +107,10 @@ def evaluate(problem: AxisProblem, before: Fit, after: Fit, sigma: float) -> dic
         sd = after.nl_sd[ti].get("d", 0.0)
         z = abs(nl["d"]) / sd if sd > 0 else float("inf")
         lo, hi = Delay.limits
-        at_bound = bool(np.isclose(nl["d"], lo) or np.isclose(nl["d"], hi))
+        # a lag under half a sample step is not told apart from the alignment's own offset
+        step = float(np.median(np.diff(problem.t)))
+        at_bound = bool(np.isclose(nl["d"], lo) or np.isclose(nl["d"], hi)
+                        or abs(nl["d"]) < MIN_LAG_STEPS * step)
         k = 1
     else:
         cov = after.cov[s, s]
@@ -133,7 +136,7 @@ def accept(ev: Mapping) -> tuple[bool, str]:
     if ev["fold_t"] < MIN_FOLD_T:
         return False, "held-out gain not consistent over periods"
     if ev["at_bound"]:
-        return False, "parameter at the edge of its admissible range"
+        return False, "parameter at the edge of its admissible range (a lag: under half a step)"
     if ev["z"] < MIN_Z:
         return False, "parameter not significant against its uncertainty"
     if ev["bic_delta"] >= 0:

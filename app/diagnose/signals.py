@@ -17,10 +17,6 @@ from app.model.cycle import AxisCycle
 from app.model.measurement import PeriodicGrid
 
 
-#: How near a row (share of a row step) a sample takes that row's power flow when it is at rest.
-AT_ROW = 0.05
-
-
 @dataclass(frozen=True)
 class Signals:
     """The model's signals at the samples of a trace (unwrapped cycle times `u`), motor side;
@@ -119,7 +115,7 @@ class CycleSignals:
         """The signals at cycle times `u`; the motor angle is the measured one when given."""
         u = np.asarray(u, dtype=float)
         j, j1, w = self.grid.weights(u)
-        read = self._reader(j, j1, w)
+        read = self.grid.reader(u)
 
         if theta_measured is None:
             period = self.grid.period
@@ -132,41 +128,13 @@ class CycleSignals:
         load = read(self.load)
         motoring = np.ones(u.shape, dtype=bool)
         if self.mode == "power-flow":
-            # a sample within `AT_ROW` of a row step from a row of zero power (at rest) takes that
-            # row's flow (motoring, as the engine has it there), so that a sample on such a row
-            # keeps it when the alignment moves it by a hair
-            power = self.flow_torque * self.omega_l
-            zero = np.abs(power) <= 1e-9 * max(float(np.max(np.abs(power))), 1e-300)
-            at_rest = (zero[j] & (w < AT_ROW)) | (zero[j1] & (w > 1 - AT_ROW))
-            motoring = (read(self.flow_torque) * read(self.omega_l) >= 0) | at_rest
+            motoring = read(self.flow_torque) * read(self.omega_l) >= 0
         factor = np.where(motoring, 1.0 / self.eta, self.eta_r)
         payload, static = read(self.payload), read(self.static)
         return Signals(u, u if t is None else t, read(self.omega_m), read(self.alpha_m), theta,
                        factor * load + read(self.rest), factor, np.where(motoring, load, 0.0),
                        np.where(motoring, 0.0, load), None if payload is None else factor * payload,
                        None if static is None else factor * static, self)
-
-    def _reader(self, j: np.ndarray, j1: np.ndarray, w: np.ndarray):
-        """Values between the rows: a cubic through four rows (Catmull-Rom, exact for quadratics,
-        no wider than the rows around) on an even grid, so that a trace denser than the cycle
-        follows its curvature; linear on an uneven one."""
-        if not self.grid.uniform or self.grid.x.size < 4:
-            return lambda v: None if v is None else v[j] * (1.0 - w) + v[j1] * w
-        n = self.grid.x.size
-        jm, j2 = (j - 1) % n, (j1 + 1) % n
-        w2, w3 = w * w, w * w * w
-        cm, c0 = -0.5 * w + w2 - 0.5 * w3, 1.0 - 2.5 * w2 + 1.5 * w3
-        c1, c2 = 0.5 * w + 2.0 * w2 - 1.5 * w3, -0.5 * w2 + 0.5 * w3
-
-        def read(v: np.ndarray | None) -> np.ndarray | None:
-            if v is None:
-                return None
-            cubic = cm * v[jm] + c0 * v[j] + c1 * v[j1] + c2 * v[j2]
-            # between two equal rows (a rest, a constant load) the value is theirs: a cubic
-            # would ring there, and a speed of −1e-9 at rest would turn the power flow
-            return np.where(v[j] == v[j1], v[j], cubic)
-
-        return read
 
     def resonance(self, f: float, zeta: float) -> np.ndarray:
         """(G − 1) α_m on a uniform grid of one period, G(s) = ω_r²/(s² + 2ζω_r s + ω_r²): the

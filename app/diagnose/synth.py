@@ -21,6 +21,8 @@ from app.model.measurement import MeasuredAxis, MeasuredTrace, PeriodicGrid
 
 #: Backlash is outside the effect library on purpose: the diagnosis must call it unexplained.
 OUTSIDE_LIBRARY = ("backlash",)
+#: Where in its sampling interval each sample is taken (share of a step: off rows and midpoints).
+SAMPLE_PHASE = 0.37
 #: Effects the synthesiser applies itself, not through their regressor.
 SPECIAL = ("backlash", "kt", "delay")
 
@@ -68,7 +70,10 @@ def synthesize(cycle: LoadCycle, pds: Pds, transmission: Transmission,
     grid = PeriodicGrid.of(cycle.t, cycle.period)
     t = time_stamps(settings, cycle.period * (1.0 + settings.period_error), rng)
     n = t.size
-    u = t / (1.0 + settings.period_error) + settings.offset
+    # each sample a fraction of a step into its interval, so that none falls exactly on a cycle
+    # row or midway between two, where the speed crosses zero and the power flow (E2) would be
+    # decided by rounding
+    u = (t + SAMPLE_PHASE / settings.rate) / (1.0 + settings.period_error) + settings.offset
     out = []
     for axis in cycle.axes:
         if axes is not None and axis.name not in axes:

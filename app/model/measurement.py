@@ -224,6 +224,27 @@ class PeriodicGrid:
         v = self.open(values)
         return v[j] * (1.0 - w) + v[j1] * w
 
+    def reader(self, u: np.ndarray):
+        """A function giving values on the open grid at cycle times `u`: a cubic through four rows
+        (Catmull-Rom, exact for quadratics, no wider than the rows around) on an even grid, so
+        that samples denser than the rows follow their curvature, and the rows' value between
+        two equal rows (a rest: no ringing, no speed of −1e-9); linear on an uneven grid."""
+        j, j1, w = self.weights(u)
+        n = self.x.size
+        if not self.uniform or n < 4:
+            return lambda v: None if v is None else v[j] * (1.0 - w) + v[j1] * w
+        jm, j2 = (j - 1) % n, (j1 + 1) % n
+        w2, w3 = w * w, w * w * w
+        cm, c0 = -0.5 * w + w2 - 0.5 * w3, 1.0 - 2.5 * w2 + 1.5 * w3
+        c1, c2 = 0.5 * w + 2.0 * w2 - 1.5 * w3, -0.5 * w2 + 0.5 * w3
+
+        def read(v: np.ndarray | None) -> np.ndarray | None:
+            if v is None:
+                return None
+            return np.where(v[j] == v[j1], v[j], cm * v[jm] + c0 * v[j] + c1 * v[j1] + c2 * v[j2])
+
+        return read
+
 
 @dataclass(frozen=True)
 class Alignment:
@@ -279,11 +300,10 @@ def align_trace(t: np.ndarray, measured: Mapping[str, np.ndarray], grid: Periodi
     t_period = period
     for _ in range(iterations):
         rows, rhs = [], []
-        j, j1, w = grid.weights((t - offset) * (period / t_period))
+        read = grid.reader((t - offset) * (period / t_period))
         for n in names:
-            om, al = grid.open(omega_model[n]), grid.open(alpha_model[n])
-            r = (measured[n] - (om[j] * (1 - w) + om[j1] * w)) / scale[n]
-            a = (al[j] * (1 - w) + al[j1] * w) / scale[n]
+            r = (measured[n] - read(grid.open(omega_model[n]))) / scale[n]
+            a = read(grid.open(alpha_model[n])) / scale[n]
             rows.append(np.column_stack((a * period / t_period,
                                          a * (t - offset) * period / t_period ** 2)))
             rhs.append(r)

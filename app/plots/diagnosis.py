@@ -20,6 +20,7 @@ from app.diagnose.residuals import NOISE_MARGIN, ErrorFigures, PhaseRow
 from app.diagnose.study import AxisDiagnosis, Diagnosis, placed
 from app.plots.labels import TIME_LABEL, axis_color
 from app.plots.spec import FigureSpec, Markers, Panel, RefLine, Series
+from app.wording import axis_label
 
 
 def heading(d: Diagnosis, digits: int = 6) -> str:
@@ -132,7 +133,7 @@ def margin_lines(axis: str, r: AxisResult,
     for k, (b, v) in margins.items():
         if math.isfinite(b) and math.isfinite(v) and abs(v - b) > 1e-9 * abs(b):
             verb = "falls" if v < b else "rises"
-            out.append(f"with {load}: axis {axis} {k} {verb} from {b:.3f} to {v:.3f}")
+            out.append(f"with {load}: {axis_label(axis)} {k} {verb} from {b:.3f} to {v:.3f}")
     return out
 
 

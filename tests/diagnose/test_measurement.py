@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from app.diagnose.study import pair_of
-from app.diagnose.synth import SynthSettings, synthesize
+from app.diagnose.synth import SAMPLE_PHASE, SynthSettings, synthesize
 from app.model.errors import KaplaneError
 from app.model.measurement import (PeriodicGrid, build_trace, load_trace, trace_columns,
                                    write_trace)
@@ -84,8 +84,10 @@ def test_alignment_finds_offset_and_period(arm, catalog, offset, rate):
     pds, tr = pair_of(catalog, "PDS4", "G9")
     trace = synthesize(arm, pds, tr, [], SynthSettings(periods=3, rate=rate, offset=offset, seed=4))
     d = diagnose(arm, catalog, "PDS4", "G9", trace)
-    # trace time 0 is cycle time `offset`: cycle time 0 falls at trace time T - offset
-    phase = np.mod(d.alignment.offset + offset + 0.5 * arm.period, arm.period) - 0.5 * arm.period
+    # trace time 0 is cycle time `offset` + SAMPLE_PHASE of a step (each sample that far into
+    # its interval): cycle time 0 falls at trace time T - that
+    start = offset + SAMPLE_PHASE / rate
+    phase = np.mod(d.alignment.offset + start + 0.5 * arm.period, arm.period) - 0.5 * arm.period
     assert phase == pytest.approx(0.0, abs=2e-5)
     assert d.alignment.period == pytest.approx(arm.period, rel=1e-5)
     # the measured speed noise (0.1 % of the peak) is all that is left of the speed

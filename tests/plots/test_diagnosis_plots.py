@@ -106,9 +106,9 @@ def test_verdicts_phases_and_margins_as_text(case):
     margins = {"m_tau_rated": (1.2, 1.1), "m_v": (3.0, 3.0), "m_jt": (math.nan, math.nan),
                "m_tau_peak": (1.0, 1.25)}
     assert margin_lines("axis1", ra, margins) == [
-        f"with coulomb {param_text(ra.added[0].params)}: axis axis1 m_tau_rated falls from "
+        f"with coulomb {param_text(ra.added[0].params)}: axis1 m_tau_rated falls from "
         "1.200 to 1.100",
-        f"with coulomb {param_text(ra.added[0].params)}: axis axis1 m_tau_peak rises from "
+        f"with coulomb {param_text(ra.added[0].params)}: axis1 m_tau_peak rises from "
         "1.000 to 1.250"]
 
 
