@@ -90,6 +90,8 @@ class Verdict:
     sides: Mapping[str, str]
     residual: float
     ladder_rms: tuple[float, ...] = ()
+    #: Whether each ambiguous group is an exact equivalence on this trace (no data can decide).
+    exact: tuple[bool, ...] = ()
 
 
 def verdict(result: Any) -> Verdict:
@@ -103,7 +105,7 @@ def verdict(result: Any) -> Verdict:
     groups = tuple(frozenset(a.effects) for a in result.ambiguous)
     return Verdict(frozenset(result.selected), groups,
                    bool(result.unexplained), dict(getattr(result, "sides", {}) or {}), final,
-                   ladder)
+                   ladder, tuple(bool(getattr(a, "exact", False)) for a in result.ambiguous))
 
 
 #: The parameter compared with the truth, per reported effect id.
@@ -331,7 +333,9 @@ class AxisScore:
 def categorise(truth: Sequence[tuple[str | None, str]], v: Verdict) -> str:
     """exact / ambiguous-ok / superset / subset / wrong / ambiguous, or clean / false-alarm on a
     control. A kt truth (≡ efficiency + rotor inertia) is `ambiguous-ok` when kt is in an
-    ambiguous group and the rest is exactly right."""
+    ambiguous group and the rest is exactly right; so is any truth the diagnosis puts in a group
+    it reports as exactly equivalent on this trace (an inertia error on a cycle whose whole load
+    is inertial is a kt error too), when the rest is exactly right."""
     if not truth:
         return "false-alarm" if (v.selected or v.ambiguous or v.unexplained) else "clean"
     want = {eid for eid, _ in truth if eid is not None}
@@ -339,6 +343,11 @@ def categorise(truth: Sequence[tuple[str | None, str]], v: Verdict) -> str:
     if "kt" in want and v.unexplained == want_unexplained and len(v.ambiguous) == 1 \
             and "kt" in v.ambiguous[0] and v.selected == frozenset(want - {"kt"}):
         return "ambiguous-ok"
+    exact = [g for g, e in zip(v.ambiguous, v.exact) if e]
+    if v.ambiguous and len(exact) == len(v.ambiguous) and v.unexplained == want_unexplained:
+        covered = {eid for g in exact for eid in want if eid in g}
+        if covered and len(covered) == len(exact) and v.selected == frozenset(want - covered):
+            return "ambiguous-ok"
     if v.ambiguous:
         return "ambiguous"
     got = set(v.selected) | ({"unexplained"} if v.unexplained else set())

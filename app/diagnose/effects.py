@@ -326,7 +326,7 @@ class Inertia(Sided):
     @property
     def params(self):
         return (ParamSpec("dJ", "kg*m**2", f"inertia error at the {self.shaft()}",
-                          "−J_model … 10 J_model (the total stays positive)"),
+                          "±J_ref … 10 J_ref, J_ref = max(J_model, τ_max / α_peak)"),
                 self.derived_spec("kg*m**2"))
 
     def shape(self, sig, nl):

@@ -107,10 +107,9 @@ def evaluate(problem: AxisProblem, before: Fit, after: Fit, sigma: float) -> dic
         sd = after.nl_sd[ti].get("d", 0.0)
         z = abs(nl["d"]) / sd if sd > 0 else float("inf")
         lo, hi = Delay.limits
+        at_bound = bool(np.isclose(nl["d"], lo) or np.isclose(nl["d"], hi))
         # a lag under half a sample step is not told apart from the alignment's own offset
-        step = float(np.median(np.diff(problem.t)))
-        at_bound = bool(np.isclose(nl["d"], lo) or np.isclose(nl["d"], hi)
-                        or abs(nl["d"]) < MIN_LAG_STEPS * step)
+        short = bool(abs(nl["d"]) < MIN_LAG_STEPS * float(np.median(np.diff(problem.t))))
         k = 1
     else:
         cov = after.cov[s, s]
@@ -121,12 +120,13 @@ def evaluate(problem: AxisProblem, before: Fit, after: Fit, sigma: float) -> dic
         z = float(np.sqrt(max(w, 0.0)))
         span = after.hi[s] - after.lo[s]
         at_bound = bool(np.any((q - after.lo[s] <= 1e-6 * span) | (after.hi[s] - q <= 1e-6 * span)))
+        short = False
         k = q.size + sum(1 for n in nl if n not in e.discrete)
     n_eff = problem.n / max(after.corr_length, 1)
     ratio = max(after.sse, 1e-300) / max(before.sse, 1e-300)
     bic = float(n_eff * np.log(ratio) + k * np.log(n_eff))
     return {"heldout_gain": gain.delta, "fold_t": gain.t, "z": z, "at_bound": at_bound,
-            "bic_delta": bic}
+            "short_lag": short, "bic_delta": bic}
 
 
 def accept(ev: Mapping) -> tuple[bool, str]:
@@ -136,7 +136,9 @@ def accept(ev: Mapping) -> tuple[bool, str]:
     if ev["fold_t"] < MIN_FOLD_T:
         return False, "held-out gain not consistent over periods"
     if ev["at_bound"]:
-        return False, "parameter at the edge of its admissible range (a lag: under half a step)"
+        return False, "parameter at the edge of its admissible range"
+    if ev.get("short_lag"):
+        return False, "lag under half a sample step (the alignment's own precision)"
     if ev["z"] < MIN_Z:
         return False, "parameter not significant against its uncertainty"
     if ev["bic_delta"] >= 0:

@@ -91,7 +91,9 @@ class CycleSignals:
         a_l, tau_l = o(axis.alpha), o(axis.tau)
         j_load = max(float(np.einsum("i,i->", tau_l, a_l))
                      / max(float(np.einsum("i,i->", a_l, a_l)), 1e-30), 0.0) / i ** 2
-        self.j_ref = pds.j_m + transmission.j_t + j_load
+        # at least the inertia the PDS could accelerate at the cycle's peak acceleration: a
+        # compensated joint (model torque zero) has no load inertia to scale an error by
+        self.j_ref = max(pds.j_m + transmission.j_t + j_load, self.tau_ref / self.alpha_ref)
         self._filtered: dict[tuple[float, float], np.ndarray] = {}
         self._spectra: dict[int, np.ndarray] = {}
 
