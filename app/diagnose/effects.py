@@ -27,7 +27,7 @@ from app.diagnose.signals import CycleSignals, Signals, read_uniform
 #: has no smoothing speed (Stribeck friction), and by default in the synthesiser.
 SIGN_SMOOTHING = 0.01
 #: Coulomb friction's smoothing speed ω_ε is fitted within these shares of the peak speed.
-SMOOTHING_SPAN = (1e-4, 0.2)
+SMOOTHING_SPAN = (1e-4, 0.05)
 #: The highest cogging order searched.
 ORDER_MAX = 120
 #: Cogging is searched only at orders whose period the motor angle crosses this many times.
@@ -226,7 +226,7 @@ class Coulomb(Sided):
         return (ParamSpec("F_c", "N*m", f"friction torque at the {self.shaft()}",
                           "0 … τ_max of the PDS (referred to that shaft)"),
                 ParamSpec("omega_e", "rad/s", "smoothing speed of the reversal, "
-                          "F_c s(ω/ω_ε)", "0.01 … 20 % of the peak speed"),
+                          "F_c s(ω/ω_ε)", "0.01 … 5 % of the peak speed"),
                 ParamSpec("shape", "1", "the reversal's shape s: 0 tanh, 1 (2/π) atan",
                           "0 or 1"),
                 self.derived_spec("N*m"))
