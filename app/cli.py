@@ -22,8 +22,17 @@ DEFAULT_COMMAND = "tui"
 OWN_OPTIONS = ("-h", "--help", "--version")
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with kaplane's one-line errors: `kaplane: error: kaplane size: argument --limit:
+    …` and exit 2, like every other refusal (the usage stays with --help)."""
+
+    def error(self, message: str):
+        print(f"kaplane: error: {self.prog}: {message} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(2)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="kaplane",
         description="Servo-axis sizing in the K-A plane (Righettini, Strada & Cortinovis, "
                     "Machines 2022). Without a command: the terminal application on the "

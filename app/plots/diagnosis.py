@@ -200,5 +200,5 @@ def diagnosis_figure(d: Diagnosis, axis: str, with_ladder: bool = True) -> Figur
              + (f"; with {', '.join(f.effect for f in r.added)}: RMS {r.figures.rms:.4g} N·m "
                 f"(R² {r.figures.r2:.4f})" if r.added else "")
              + f"; noise σ {r.noise:.3g} N·m"]
-    return FigureSpec(f"Model vs measurement, axis {axis}", tuple(panels), rows=len(panels),
+    return FigureSpec(f"Model vs measurement, {axis_label(axis)}", tuple(panels), rows=len(panels),
                       cols=1, notes=tuple(notes))

@@ -152,10 +152,13 @@ def test_synth_rate_nan(tmp_path):
 
 
 def test_limit_minus_one():
-    """Refused by the option parser itself: usage, then its one error line, exit 2."""
-    result = kaplane("size", "--limit", "-1")
-    assert result.returncode == 2 and "Traceback" not in result.stderr
-    assert result.stderr.strip().splitlines()[-1].startswith("kaplane size: error: argument --limit")
+    """Refused by the option parser itself, in the same one-line form as every refusal."""
+    refused(kaplane("size", "--limit", "-1"), "kaplane size: argument --limit")
+
+
+def test_option_parser_errors_are_one_line():
+    refused(kaplane("size", "--no-such-option"), "unrecognized arguments: --no-such-option")
+    refused(kaplane("diagnose", "--pds", "PDS4"), "the following arguments are required")
 
 
 def test_catalogue_id_of_10000_characters_does_not_hang(files):
