@@ -64,28 +64,6 @@ def projection_gain(c: np.ndarray, basis: np.ndarray, residual: np.ndarray) -> f
     return float(v @ np.linalg.pinv(gram, rcond=1e-10, hermitian=True) @ v)
 
 
-def canonical_correlation(a: np.ndarray, b: np.ndarray, basis: np.ndarray) -> float:
-    """The largest canonical correlation of two sets of columns once the basis is projected out."""
-    qa = orthonormal(a - combine(basis, cross(basis, a)))
-    qb = orthonormal(b - combine(basis, cross(basis, b)))
-    if qa.size == 0 or qb.size == 0:
-        return 0.0
-    return float(np.linalg.svd(cross(qa, qb), compute_uv=False)[0])
-
-
-def explained_share(a: np.ndarray, b: np.ndarray, basis: np.ndarray) -> float:
-    """The smallest share of a's column space (beyond the basis) that b's columns span: 1 when
-    every combination of a is also one of b (an exact equivalence), 0 when none is."""
-    qa = orthonormal(a - combine(basis, cross(basis, a)))
-    qb = orthonormal(b - combine(basis, cross(basis, b)))
-    if qa.size == 0:
-        return 1.0
-    if qb.size == 0:
-        return 0.0
-    s = np.linalg.svd(cross(qa, qb), compute_uv=False)
-    return float(s[qa.shape[1] - 1] ** 2) if s.size >= qa.shape[1] else 0.0
-
-
 def solve_bounded(g: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """min qᵀGq − 2bᵀq on lo ≤ q ≤ hi (columns pre-scaled): the unconstrained solution when it is
     admissible, else an active-set method (free variables solved, fixed ones freed by KKT)."""

@@ -12,7 +12,7 @@ from scipy.optimize import lsq_linear
 from scipy.signal import lfilter
 
 from app.diagnose.fitting import correlation_length, folds_of, robust_covariance
-from app.diagnose.linalg import canonical_correlation, orthonormal, solve_bounded
+from app.diagnose.linalg import orthonormal, solve_bounded
 from app.diagnose.residuals import PHASES, noise_level, phase_labels, structure_test
 from app.diagnose.signals import CycleSignals
 from app.diagnose.study import pair_of
@@ -43,17 +43,21 @@ def test_block_covariance_allows_for_correlated_residuals(rho):
     assert cov[0, 0] == pytest.approx(expected, rel=0.2)
 
 
-def test_canonical_correlation_is_the_cosine_of_the_smallest_principal_angle():
+def test_spanned_share_is_the_squared_cosine_of_the_largest_principal_angle():
+    # how much of a candidate's columns others span, beyond the model's (exact equivalence at 1)
+    from app.diagnose.selection import Beyond
+
     rng = np.random.default_rng(3)
-    basis_cols = rng.normal(size=(300, 2))
+    basis = orthonormal(rng.normal(size=(300, 2)))
     a = rng.normal(size=(300, 2))
-    b = a @ rng.normal(size=(2, 2)) + 0.5 * rng.normal(size=(300, 2))
-    basis = orthonormal(basis_cols)
+    b = np.column_stack((a @ rng.normal(size=(2, 2)) + 0.5 * rng.normal(size=(300, 2)),
+                         rng.normal(size=300)))
     project = np.eye(300) - basis @ basis.T
-    want = np.cos(np.min(subspace_angles(project @ a, project @ b)))
-    assert canonical_correlation(a, b, basis) == pytest.approx(want, rel=1e-9)
-    assert canonical_correlation(a, a @ np.array([[2.0, 1.0], [0.0, 1.0]]), basis) == \
-        pytest.approx(1.0, abs=1e-9)
+    want = np.cos(np.max(subspace_angles(project @ a, project @ b))) ** 2
+    beyond = Beyond.of([a, b[:, :2], b[:, 2:]], basis, rng.normal(size=300))
+    assert beyond.spanned(0, [1, 2]) == pytest.approx(want, rel=1e-9)
+    same = Beyond.of([a, a @ np.array([[2.0, 1.0], [0.0, 1.0]])], basis, rng.normal(size=300))
+    assert same.spanned(0, [1]) == pytest.approx(1.0, abs=1e-9)
 
 
 def test_noise_level_and_structure_on_known_noise():
