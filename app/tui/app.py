@@ -179,8 +179,9 @@ class KaplaneApp(App):
             self.open_diagnosis(self.measured, from_cursor=False)
 
     def _start_failed(self, exc: KaplaneError) -> None:
-        self.query_one("#start-message", Static).update(
-            "Nothing loaded. Press o to open a cycle or catalogue, q to quit.")
+        # the start screen's message, wherever the screen stack stands (a dialog may be up)
+        for label in self.screen_stack[0].query("#start-message").results(Static):
+            label.update("Nothing loaded. Press o to open a cycle or catalogue, q to quit.")
         self.push_screen(ErrorDialog("Could not load the study", str(exc)))
 
     def _update_title(self) -> None:

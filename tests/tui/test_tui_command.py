@@ -40,3 +40,22 @@ def test_the_app_does_not_import_the_command_line():
                 [a.name for a in node.names] if isinstance(node, ast.Import) else []
             assert not any(n == "app.commands" or n.startswith(("app.commands.", "app.cli"))
                            for n in names), f"{path.name} imports {names}"
+
+
+def test_a_study_that_fails_after_start_shows_its_error_over_any_screen(study):
+    # the start screen's message was looked up on the screen on top, and a dialog up there made
+    # the app stop with NoMatches (exit 0); now the error shows and the app keeps running
+    from driving import drive, until
+
+    from app.model.errors import KaplaneError
+    from app.tui.screens.dialogs import ErrorDialog
+
+    async def scenario(app, pilot):
+        app.push_screen(ErrorDialog("first", "a dialog on top"))
+        assert await until(pilot, lambda: isinstance(app.screen, ErrorDialog))
+        app._start_failed(KaplaneError("study.yaml", "cycle", "a readable cycle", "none"))
+        assert await until(pilot, lambda: isinstance(app.screen, ErrorDialog)
+                           and len(app.screen_stack) >= 3)
+        assert app.is_running
+
+    drive(study, scenario)
