@@ -215,6 +215,28 @@ def settle(problem: AxisProblem, terms: list[Term],
     return terms, placed
 
 
+def confirmed(problem: AxisProblem, terms: list[Term], selected: list[Term],
+              sigma: float) -> tuple[list[Term], list[Term]]:
+    """The complete model less the selected effects it no longer needs: each is tested as the
+    last one in, on top of all the others refitted, and the weakest that fails a rule is taken
+    out, until every one passes (one that passed when it came in may be explained now by the
+    others, their smoothing or shape chosen again)."""
+    while selected:
+        flow, _ = problem.flowing(terms)
+        failing = []
+        for e, nl in selected:
+            rest = [t for t in terms if t[0].id != e.id]
+            ev = evaluate(flow, flow.fit(rest), flow.fit(rest + [(e, nl)]), sigma)
+            if not accept(ev)[0]:
+                failing.append((ev["heldout_gain"], e.id))
+        if not failing:
+            break
+        weakest = min(failing)[1]
+        terms = [t for t in terms if t[0].id != weakest]
+        selected = [t for t in selected if t[0].id != weakest]
+    return terms, selected
+
+
 def candidate(problem: AxisProblem, x: Trial, runner_up: RunnerUp | None = None) -> Candidate:
     ok, reason = accept(x.evidence)
     return Candidate(x.kind, problem.params(x.fit, len(x.fit.terms) - 1), x.evidence,
@@ -352,6 +374,9 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
         work_terms, placed = settle(problem, work_terms, set(selected))
         by_kind = {e.id: (e, nl) for e, nl in work_terms}
         selected_terms = [by_kind[k] for k in selected]
+    work_terms, selected_terms = confirmed(problem, work_terms, selected_terms, sigma)
+    selected = tuple(e.id for e, _ in selected_terms)
+    chosen = {k: c for k, c in chosen.items() if k in selected}
     if work_terms:
         flow, work = problem.flowing(work_terms)
         index = {e.id: i for i, (e, _) in enumerate(work_terms)}
