@@ -305,9 +305,8 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
                     continue
                 e = placements(active, k)[0]
                 nl = active.scan(work_terms, e, work) if (e.nonlinear or e.shift) else {}
-                x = None if nl is None else Trial(e, nl, work, {})
-                quick.append(-np.inf if x is None else projection_gain(
-                    trial_column(active, x, work), basis, work.residual))
+                quick.append(-np.inf if nl is None else projection_gain(
+                    trial_column(active, e, nl, work), basis, work.residual))
             pool = [pool[i] for i in np.argsort(quick)[::-1][:LATER_ROUND_FITS]]
         present = {e.id for e, _ in work_terms}
         ready = [k for k in pool if set(KINDS[k].requires) <= present]
@@ -326,7 +325,8 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
         if not any(x.accepted for x in trials):
             break
         basis = orthonormal(design(work))
-        beyond = Beyond.of([trial_column(active, x, work) for x in trials], basis, work.residual)
+        beyond = Beyond.of([trial_column(active, x.effect, x.nl, work) for x in trials], basis,
+                           work.residual)
         best = look_ahead(trials, beyond, active.n)
         b = trials.index(best)
         same = equivalents(trials, b, beyond)

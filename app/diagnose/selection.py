@@ -174,11 +174,12 @@ def place(problem: AxisProblem, trials: Sequence[Trial], sigma: float) -> Trial:
     return best
 
 
-def trial_column(problem: AxisProblem, trial: Trial, base: Fit) -> np.ndarray:
-    """The regressor a trial adds on top of `base` (for a delay: the prediction's slope)."""
-    if trial.effect.shift:
+def trial_column(problem: AxisProblem, e: Effect, nl: Mapping[str, float],
+                 base: Fit) -> np.ndarray:
+    """The regressor an effect adds on top of `base` (for a delay: the prediction's slope)."""
+    if e.shift:
         return delay_column(problem, base)
-    return columns(trial.effect, base.sig, trial.nl)
+    return columns(e, base.sig, nl)
 
 
 @dataclass(frozen=True)
