@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
+from app.model.bulk_load import gc_paused
 from app.model.errors import KaplaneError, article, plain_text, shorten
 from app.model.files import load_yaml
 from app.model.units import to_si
@@ -156,7 +157,10 @@ def _text(origin: str, where: str, value: Any) -> str | None:
         return None
     if isinstance(value, (dict, list, bool)):
         raise KaplaneError(origin, where, "a text", shorten(value))
-    return plain_text(origin, where, str(value), where.rpartition(".")[2] in MULTILINE)
+    text = str(value)
+    if text.isprintable():  # no control character: the check below would pass (10,000 ids)
+        return text
+    return plain_text(origin, where, text, where.rpartition(".")[2] in MULTILINE)
 
 
 #: Text fields that may hold line breaks and tabs.
@@ -285,4 +289,5 @@ def catalog_from_document(doc: Any, origin: str, name: str | None = None) -> Cat
 def load_catalog(path: str | os.PathLike) -> Catalog:
     """A catalogue from a YAML file (read with safe_load; nothing in it is evaluated)."""
     path = Path(path)
-    return catalog_from_document(load_yaml(path), str(path), path.stem)
+    with gc_paused():
+        return catalog_from_document(load_yaml(path), str(path), path.stem)

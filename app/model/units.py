@@ -92,7 +92,7 @@ def unit_factor(unit_text: str, kind: str | None, source: str, where: str) -> fl
     SI base units of whatever it is), for columns whose unit a manifest or an option states."""
     if kind is not None:
         unit, example = KINDS[kind]
-        factor = _in_si(1.0, unit_text, kind, source, where, f'"{unit_text}"')
+        factor = _in_si(1.0, unit_text, kind, source, where, unit_text)
         if not math.isfinite(factor) or factor == 0:
             raise KaplaneError(source, where, f"a unit of {kind} like {example}",
                                shorten(unit_text))
@@ -108,28 +108,27 @@ def unit_factor(unit_text: str, kind: str | None, source: str, where: str) -> fl
 
 def _parse(text: str, kind: str, source: str, where: str) -> float:
     """A "number unit" string in SI, refusing a unit of the wrong dimension."""
-    unit, example = KINDS[kind]
-    expected = f"{article(kind)} {kind} like {example}"
     match = _NUMBER.match(text)
-    if match is None:
-        raise KaplaneError(source, where, expected, shorten(text))
     try:
-        number = float(match.group(1))
+        number = float(match.group(1)) if match else None
     except ValueError:
-        raise KaplaneError(source, where, expected, shorten(text)) from None
+        number = None
+    if number is None:
+        raise KaplaneError(source, where, f"{article(kind)} {kind} like {KINDS[kind][1]}",
+                           shorten(text))
     unit_text = match.group(2).strip()
     if not unit_text:
         return number
-    return _in_si(number, unit_text, kind, source, where, shorten(text))
+    return _in_si(number, unit_text, kind, source, where, text)
 
 
-def _in_si(number: float, unit_text: str, kind: str, source: str, where: str, found: str) -> float:
-    """`number` in `unit_text` converted to the SI unit of `kind`; `found` is what an error
-    quotes (the user's whole value). A unit met before is not parsed again (`_factor`)."""
+def _in_si(number: float, unit_text: str, kind: str, source: str, where: str, value: str) -> float:
+    """`number` in `unit_text` converted to the SI unit of `kind`; an error quotes `value` (the
+    user's whole value, quoted). A unit met before is not parsed again (`_factor`)."""
     factor = _factor(unit_text, kind)
     if factor is not None:
         return float(number * factor)
-    return _converted(number, unit_text, kind, source, where, found)
+    return _converted(number, unit_text, kind, source, where, shorten(value))
 
 
 @lru_cache(maxsize=1024)
