@@ -9,12 +9,12 @@ from typing import BinaryIO
 
 import numpy as np
 
-from app.engine.export import STREAM_KEYS, pair_columns, pair_order
+from app.engine.export import STREAM_KEYS, Labels, pair_columns, pair_order
 from app.engine.study import AxisSizing
 
 #: Pairs formatted at a time: large enough for polars to run at full speed, small enough that
 #: a chunk's columns stay a few tens of MB.
-CHUNK = 50_000
+CHUNK = 20_000
 
 
 def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_only: bool,
@@ -29,7 +29,7 @@ def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_onl
         ps, ts = pair_order(table, feasible_only, sort)
         for start in range(0, len(ps), CHUNK):
             cols = pair_columns(table, ps[start:start + CHUNK], ts[start:start + CHUNK])
-            frame = pl.DataFrame({k: _finite_or_nan(cols[k]) for k in STREAM_KEYS},
+            frame = pl.DataFrame({k: _column(pl, cols[k]) for k in STREAM_KEYS},
                                  nan_to_null=True)
             buffer = io.BytesIO()
             if fmt == "csv":
@@ -43,8 +43,11 @@ def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_onl
     out.flush()
 
 
-def _finite_or_nan(values: np.ndarray) -> np.ndarray:
-    """Floats with ±inf as NaN (which the frame turns into null); anything else as it is."""
+def _column(pl, values: np.ndarray | Labels):
+    """One column for the frame: texts gathered by polars from their few labels, floats with
+    ±inf as NaN (which the frame turns into null), anything else as it is."""
+    if isinstance(values, Labels):
+        return pl.Series(values.texts, dtype=pl.String).gather(values.codes)
     if values.dtype.kind != "f":
         return values
     return np.where(np.isfinite(values), values, np.nan)

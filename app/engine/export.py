@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -74,11 +75,16 @@ def pair_order(table: PairTable, feasible_only: bool = False,
     return p[order], t[order]
 
 
+def limiting_codes(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """`table.limiting` of many pairs at once, as an index into `MARGIN_KEYS`."""
+    flat = _flat_index(table, p, t)
+    stacked = np.stack([getattr(table, k).reshape(-1).take(flat) for k in MARGIN_KEYS])
+    return np.argmin(np.where(np.isfinite(stacked), stacked, np.inf), axis=0)
+
+
 def limiting_keys(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
     """`table.limiting` of many pairs at once: the key of each pair's smallest margin."""
-    stacked = np.stack([getattr(table, k)[p, t] for k in MARGIN_KEYS])
-    return np.asarray(MARGIN_KEYS)[np.argmin(np.where(np.isfinite(stacked), stacked, np.inf),
-                                             axis=0)]
+    return np.asarray(MARGIN_KEYS)[limiting_codes(table, p, t)]
 
 
 #: The columns of one pair in the streamed outputs (`size --format jsonl|csv`), in order.
@@ -86,18 +92,38 @@ STREAM_KEYS = ("axis", "pds", "transmission", "ratio", "ideal", *PAIR_VALUES, *M
                "matchable", "feasible", "feasible_exact", "worst", "limiting")
 
 
-def pair_columns(table: PairTable, p: np.ndarray, t: np.ndarray) -> dict[str, np.ndarray]:
+@dataclass(frozen=True)
+class Labels:
+    """A text column of many pairs as an index per pair into a few texts (ids, margin keys):
+    a writer expands it at its own speed, not Python's one object per pair."""
+
+    texts: tuple[str, ...]
+    codes: np.ndarray
+
+    def values(self) -> np.ndarray:
+        """The column as Python strings, one per pair."""
+        return np.asarray(self.texts, dtype=object)[self.codes]
+
+
+def pair_columns(table: PairTable, p: np.ndarray, t: np.ndarray) -> dict[str, np.ndarray | Labels]:
     """The pairs (p, t) of one table as columns keyed by `STREAM_KEYS`: what `pair_document`
-    gives of each pair but its reasons, for many pairs at once."""
-    cols: dict[str, np.ndarray] = {
-        "axis": np.full(len(p), table.axis, dtype=object),
-        "pds": np.asarray(table.pds_ids, dtype=object)[p],
-        "transmission": np.asarray(table.transmission_ids, dtype=object)[t],
+    gives of each pair but its reasons, for many pairs at once; the text columns as `Labels`."""
+    flat = _flat_index(table, p, t)
+    cols: dict[str, np.ndarray | Labels] = {
+        "axis": Labels((table.axis,), np.zeros(len(p), dtype=np.intp)),
+        "pds": Labels(table.pds_ids, p), "transmission": Labels(table.transmission_ids, t),
         "ratio": table.ratio[t], "ideal": np.full(len(p), table.ideal)}
-    cols.update({k: getattr(table, k)[p, t] for k in (*PAIR_VALUES, *MARGIN_KEYS, "matchable",
-                                                      "feasible", "feasible_exact", "worst")})
-    cols["limiting"] = limiting_keys(table, p, t)
+    cols.update({k: getattr(table, k).reshape(-1).take(flat)
+                 for k in (*PAIR_VALUES, *MARGIN_KEYS, "matchable", "feasible", "feasible_exact",
+                           "worst")})
+    cols["limiting"] = Labels(MARGIN_KEYS, limiting_codes(table, p, t))
     return cols
+
+
+def _flat_index(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The pairs (p, t) as indices into a (P, T) array read flat (one `take`, not a 2-D fancy
+    index, per column)."""
+    return np.asarray(p, dtype=np.intp) * len(table.transmission_ids) + t
 
 
 def pds_order(table: PairTable, limit: int = 0) -> np.ndarray:
