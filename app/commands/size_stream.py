@@ -5,6 +5,7 @@ round-trip floats, as fast as the engine makes the pairs)."""
 from __future__ import annotations
 
 import io
+from concurrent.futures import ThreadPoolExecutor
 from typing import BinaryIO
 
 import numpy as np
@@ -20,24 +21,36 @@ CHUNK = 20_000
 def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_only: bool,
                 sort: str, fmt: str) -> None:
     """Every pair of `axes`, axis by axis in `sort` order, as JSON Lines (`fmt` "jsonl") or CSV
-    with one header row ("csv"); a value that does not apply is null (JSON) or empty (CSV)."""
+    with one header row ("csv"); a value that does not apply is null (JSON) or empty (CSV).
+
+    A worker thread formats and writes each chunk while the next one's columns are gathered
+    (polars formats without holding the GIL); chunks are written in order, one at a time."""
     import polars as pl
 
+    def write(frame, header: bool) -> None:
+        buffer = io.BytesIO()
+        if fmt == "csv":
+            frame.write_csv(buffer, include_header=header)
+        else:
+            frame.write_ndjson(buffer)
+        out.write(buffer.getbuffer())
+
     header = fmt == "csv"
-    for a in axes:
-        table = a.table(ideal)
-        ps, ts = pair_order(table, feasible_only, sort)
-        for start in range(0, len(ps), CHUNK):
-            cols = pair_columns(table, ps[start:start + CHUNK], ts[start:start + CHUNK])
-            frame = pl.DataFrame({k: _column(pl, cols[k]) for k in STREAM_KEYS},
-                                 nan_to_null=True)
-            buffer = io.BytesIO()
-            if fmt == "csv":
-                frame.write_csv(buffer, include_header=header)
+    with ThreadPoolExecutor(max_workers=1) as worker:
+        pending = None
+        for a in axes:
+            table = a.table(ideal)
+            ps, ts = pair_order(table, feasible_only, sort)
+            for start in range(0, len(ps), CHUNK):
+                cols = pair_columns(table, ps[start:start + CHUNK], ts[start:start + CHUNK])
+                frame = pl.DataFrame({k: _column(pl, cols[k]) for k in STREAM_KEYS},
+                                     nan_to_null=True)
+                if pending is not None:
+                    pending.result()  # the previous chunk is out (or its error is raised here)
+                pending = worker.submit(write, frame, header)
                 header = False
-            else:
-                frame.write_ndjson(buffer)
-            out.write(buffer.getbuffer())
+        if pending is not None:
+            pending.result()
     if header:  # nothing to write but the header: still a valid, empty CSV
         out.write((",".join(STREAM_KEYS) + "\n").encode())
     out.flush()
