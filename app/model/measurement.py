@@ -9,7 +9,9 @@ are mapped onto these, and other units converted, as for cycle imports.
 
 from __future__ import annotations
 
+import itertools
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
@@ -32,6 +34,11 @@ PERIOD_TOLERANCE = 0.05
 #: Largest RMS speed mismatch left after alignment, as a share of the model speed's RMS: a trace
 #: of this cycle is far below (noise and tracking error), one of another motion is not.
 SPEED_MISMATCH = 0.5
+#: The header line `kaplane synth` writes: `# kaplane synth: cycle NAME, PDS + TRANSMISSION, …`.
+SYNTH_HEADER = re.compile(r"#\s*kaplane synth: cycle .*, (?P<pds>[^,]+?) \+ (?P<tr>[^,]+?), "
+                          r"\d+ periods at ")
+#: How many leading lines of a trace file are searched for that header.
+HEADER_LINES = 20
 
 
 @dataclass(frozen=True)
@@ -177,6 +184,24 @@ def load_trace(path: str | os.PathLike, *, columns: Mapping[str, str] | None = N
         with np.errstate(over="ignore"):  # an overflowing value is refused by its line below
             cols[key] = cols[key] * factor
     return build_trace(cols["t"], cols, kt=kt, name=path.stem, origin=origin, lines=lines)
+
+
+def recorded_pair(path: str | os.PathLike) -> tuple[str, str] | None:
+    """The (PDS id, transmission id) a trace was recorded on, when its header says (a trace
+    written by `kaplane synth`); None for any other trace. Only the leading comment lines are
+    read, so this is cheap on a long recording; an unreadable file is `load_trace`'s to report."""
+    try:
+        with open(path, encoding="utf-8-sig", errors="replace") as f:
+            head = list(itertools.islice(f, HEADER_LINES))
+    except OSError:
+        return None
+    for line in head:
+        if not line.lstrip().startswith("#"):
+            break
+        found = SYNTH_HEADER.match(line.strip())
+        if found:
+            return found["pds"], found["tr"]
+    return None
 
 
 @dataclass(frozen=True)

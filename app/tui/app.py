@@ -114,9 +114,13 @@ class KaplaneApp(App):
     def __init__(self, cycle_paths: list[str | os.PathLike], catalog_path: str | os.PathLike,
                  mode: str = "power-flow", start_variant: int = 0,
                  measured: str | os.PathLike | None = None,
-                 trace_reading: TraceReading | None = None) -> None:
+                 trace_reading: TraceReading | None = None,
+                 measured_pair: tuple[str, str] | None = None) -> None:
         super().__init__()
         self.measured = None if measured is None else Path(measured)
+        #: The (PDS, transmission) ids `measured` is diagnosed for at start (--pds/--transmission
+        #: or its header, checked by the command); None: its header's, else the axis's best.
+        self.measured_pair = measured_pair
         if trace_reading is None:
             from app.model.measurement import TraceReading
             trace_reading = TraceReading()
@@ -175,8 +179,16 @@ class KaplaneApp(App):
         self.session = session
         self.switch_screen(TriageScreen())
         self._update_title()
-        if self.measured is not None:
-            self.open_diagnosis(self.measured, from_cursor=False)
+        if self.measured is None:
+            return
+        from app.model.measurement import recorded_pair
+
+        if self.measured_pair is None:
+            self.open_diagnosis(self.measured, None, "")
+        else:  # the command line's choice, not asked again
+            self._diagnose(self.measured, self.measured_pair,
+                           "recorded in the trace" if self.measured_pair
+                           == recorded_pair(self.measured) else "--pds/--transmission")
 
     def _start_failed(self, exc: KaplaneError) -> None:
         # the start screen's message, wherever the screen stack stands (a dialog may be up)
@@ -293,37 +305,69 @@ class KaplaneApp(App):
             self.push_screen(FigureScreen(figures.variants_view))
 
     def action_measured(self) -> None:
-        """Pick a measured trace; diagnose it against the pair under the cursor (the best pair
-        of the axis when there is none), or load it into the diagnosis on show."""
-        from app.tui.screens.diagnose import DiagnoseScreen
+        """Pick a measured trace; diagnose it against the pair under the cursor (or the one on
+        show), asking first when the trace records another pair."""
         from app.tui.screens.files import FilePicker
 
         if not self._require_session():
             return
         roots = [("working dir", Path.cwd()), ("cycle's folder", self.session.variant.path.parent)]
-
-        def chosen(path: Path | None) -> None:
-            if path is None:
-                return
-            if isinstance(self.screen, DiagnoseScreen):
-                self.screen.load(path)
-            else:
-                self.open_diagnosis(path)
-        self.push_screen(FilePicker("Open a measured drive trace (CSV)", roots), chosen)
-
-    def open_diagnosis(self, path: Path, from_cursor: bool = True) -> None:
-        """The diagnosis screen on a trace, for the pair under the cursor or the axis's best."""
-        from app.plots.choice import pick_pair
         from app.tui.screens.diagnose import DiagnoseScreen
 
-        s = self.session
-        screen = self._study_screen() if from_cursor else None
+        screen = self._study_screen()
         pair = screen.selected_pair() if screen else None
-        if pair is None:
-            pick = pick_pair(s.sizing(), s.axis_sizing())
-            pair = pick.p, pick.t
-        self.push_screen(DiagnoseScreen(path, (s.catalog.pds[pair[0]].id,
-                                               s.catalog.transmissions[pair[1]].id)))
+        shown = None if pair is None else self.session.pair_ids(*pair)
+        whose = "the pair on show" if isinstance(screen, DiagnoseScreen) else "the cursor's pair"
+
+        def chosen(path: Path | None) -> None:
+            if path is not None:
+                self.open_diagnosis(path, shown, whose)
+        self.push_screen(FilePicker("Open a measured drive trace (CSV)", roots), chosen)
+
+    def open_diagnosis(self, path: Path, pair: tuple[str, str] | None, source: str) -> None:
+        """The diagnosis of a trace for `pair` (ids; `source` says whose it is) or, when the
+        trace records the pair it was made on, for that one: a dialog asks when both are known
+        and differ; with neither, the axis's best pair."""
+        from app.model.measurement import recorded_pair
+
+        s = self.session
+        recorded = recorded_pair(path)
+        if recorded is not None and not s.has_pair(*recorded):
+            self.notify(f"{path.name} records {' + '.join(recorded)}, which the catalogue does "
+                        "not hold.", severity="warning", timeout=6)
+            recorded = None
+        if pair is None or recorded is None or pair == recorded:
+            if pair is None and recorded is None:
+                from app.plots.choice import pick_pair
+
+                pick = pick_pair(s.sizing(), s.axis_sizing())
+                pair, source = s.pair_ids(pick.p, pick.t), "the axis's best pair"
+            elif pair is None or pair == recorded:
+                pair, source = recorded, "recorded in the trace"
+            self._diagnose(path, pair, source)
+            return
+        trace, other = " + ".join(recorded), " + ".join(pair)
+
+        def answer(choice: str | None) -> None:
+            if choice == "trace":
+                self._diagnose(path, recorded, "recorded in the trace")
+            elif choice == "other":
+                self._diagnose(path, pair, source)
+        self.push_screen(ChoiceDialog(
+            f"{path.name} was recorded on {trace} (its header); {source} is {other}. "
+            "Diagnose the trace for which pair?",
+            (("trace", "t", trace), ("other", "c", other), ("cancel", "n", "Cancel"))), answer)
+
+    def _diagnose(self, path: Path, pair: tuple[str, str], source: str) -> None:
+        """The diagnosis screen on the trace for the pair: the one on show loads it when it is
+        up, else a new one opens."""
+        from app.tui.screens.diagnose import DiagnoseScreen
+
+        if isinstance(self.screen, DiagnoseScreen):
+            self.screen.pair, self.screen.source = pair, source
+            self.screen.load(path)
+        else:
+            self.push_screen(DiagnoseScreen(path, pair, source))
 
     # --- catalogue edits ------------------------------------------------------------------
     def apply_edit(self, edit) -> bool:

@@ -62,7 +62,9 @@ async def shoot(stem: str, size: tuple[int, int], keys: tuple[str, ...], row: st
         await pilot.pause()
         app.screen.query_one(Sheet).move_to_key(row)
         if stem.startswith("tui-diagnose"):
-            app.open_diagnosis(write_trace_of_row(app, svg_dir / "measured.csv"))
+            app.open_diagnosis(write_trace_of_row(app, svg_dir / "measured.csv"),
+                               app.session.pair_ids(*app.screen.selected_pair()),
+                               "the cursor's pair")
             await pilot.pause()
             await app.workers.wait_for_complete()
             await pilot.pause()

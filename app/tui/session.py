@@ -76,6 +76,15 @@ class Session:
     def axis_name(self) -> str:
         return self.axis_names[min(self.axis_index, len(self.axis_names) - 1)]
 
+    def pair_ids(self, p: int, t: int) -> tuple[str, str]:
+        """The catalogue ids of pair (PDS index, transmission index)."""
+        return self.catalog.pds[p].id, self.catalog.transmissions[t].id
+
+    def has_pair(self, pds_id: str, tr_id: str) -> bool:
+        """Whether the catalogue holds a PDS and a transmission of those ids."""
+        return (any(e.id == pds_id for e in self.catalog.pds)
+                and any(e.id == tr_id for e in self.catalog.transmissions))
+
     def describe(self) -> str:
         """One line for the title bar: what is loaded and how it is evaluated."""
         dirty = " *" if self.editor.dirty else ""

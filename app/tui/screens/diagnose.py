@@ -182,9 +182,10 @@ class DiagnoseScreen(StudyScreen):
         Binding("k", "step(-1)", "Up", show=False, id="diagnose.up"),
     ]
 
-    def __init__(self, trace_path: Path, pair: tuple[str, str]) -> None:
+    def __init__(self, trace_path: Path, pair: tuple[str, str], source: str = "") -> None:
+        """`pair`: the (PDS, transmission) ids diagnosed; `source` says whose pair it is."""
         super().__init__()
-        self.trace_path, self.pair = Path(trace_path), pair
+        self.trace_path, self.pair, self.source = Path(trace_path), pair, source
         self.view: DiagnosisView | None = None
         self.busy = True  # from the start: the first diagnosis runs as soon as it mounts
 
@@ -216,7 +217,10 @@ class DiagnoseScreen(StudyScreen):
     def load(self, path: Path) -> None:
         """Diagnose another trace, with the effects a saved study of it added (if any)."""
         self._start()
-        self.compute(path, None, None, f"Diagnosed {path.name}")
+        whose = f" ({self.source})" if self.source else ""
+        self.query_one("#status", Static).update(
+            f"Diagnosing {path.name} for {' + '.join(self.pair)}{whose} …")
+        self.compute(path, None, None, f"Diagnosed {path.name} for {' + '.join(self.pair)}{whose}")
 
     def _start(self) -> None:
         self.busy = True
@@ -268,6 +272,9 @@ class DiagnoseScreen(StudyScreen):
         if self.view is None:
             self.query_one("#status", Static).update(
                 "No diagnosis: press M to open a measured trace, Esc to go back.")
+        else:  # what it showed before, pair included
+            self.pair = (self.view.diagnosis.pds, self.view.diagnosis.transmission)
+            self.refresh_study()
 
     def _computed(self, view: DiagnosisView, note: str) -> None:
         self.busy = False

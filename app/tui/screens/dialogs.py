@@ -57,7 +57,13 @@ class ConfirmDialog(ModalScreen[bool]):
 
 
 class ChoiceDialog(ModalScreen[str | None]):
-    """A question with a few answers, each a button with its key (Esc: the last answer)."""
+    """A question with a few answers, each a button with its key (Esc: the last answer); the
+    buttons go under each other when the dialog is too narrow for them side by side."""
+
+    DEFAULT_CSS = """
+    ChoiceDialog .dialog-buttons.-stacked { layout: vertical; }
+    ChoiceDialog .dialog-buttons.-stacked Button { width: 100%; margin: 0; }
+    """
 
     def __init__(self, question: str, choices: tuple[tuple[str, str, str], ...]) -> None:
         """`choices`: (answer, key, button label), the first the default button."""
@@ -71,6 +77,13 @@ class ChoiceDialog(ModalScreen[str | None]):
                 for i, (answer, key, label) in enumerate(self.choices):
                     yield Button(f"{label} ({key})", id=f"choice-{answer}",
                                  variant="primary" if i == 0 else "default")
+
+    def on_resize(self) -> None:
+        buttons = self.query_one(".dialog-buttons", Horizontal)
+        # a button is its label, its padding and tall border (4), and a margin of 2 before it
+        wanted = sum(max(len(label) + len(key) + 3 + 4, 16) + 2 for _, key, label in self.choices)
+        buttons.set_class(wanted > self.query_one(".dialog", Vertical).content_size.width,
+                          "-stacked")
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
         self.dismiss(event.button.id.removeprefix("choice-"))
