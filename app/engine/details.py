@@ -1,5 +1,6 @@
-"""What one chosen pair does over the cycle, from its motor-shaft trace: the per-sample checks E3
-and E8, the energy figures of E5 and the holding torque of E9."""
+"""What one chosen pair does over the cycle, from its motor-shaft trace: the torque-speed checks
+E3 (the peak curve at every sample, the S1 curve at the cycle's operating point), E8, the energy
+figures of E5 and the holding torque of E9."""
 
 from __future__ import annotations
 
@@ -7,9 +8,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from app.engine.evaluate import RPM
 from app.engine.timedomain import Coupling, EfficiencyMode, MotorTrace, motor_trace
 from app.model.catalog import Pds, Transmission
 from app.model.cycle import AxisCycle
+from app.wording import figure
 
 #: A cycle longer than this fraction of the motor's thermal time constant gets a warning (E8).
 THERMAL_FRACTION = 0.1
@@ -20,7 +23,10 @@ class PairDetails:
     """E3, E5, E8 and E9 figures of one pair; NaN where the catalogue lacks the data."""
 
     trace: MotorTrace
-    m_envelope: float        # min_t τ_max(|ω_m|) / |τ_m| (E3)
+    m_envelope: float        # the smaller of m_peak_curve and m_s1 (E3)
+    m_peak_curve: float      # min_t τ_max(|ω_m|) / |τ_m| (E3, the peak curve)
+    m_s1: float              # τ_S1(ω̄_m) / τ_m,rms (E3, the S1 curve at the operating point)
+    operating_point: tuple[float, float]  # (ω̄_m, τ_m,rms): mean |ω_m| in rad/s, RMS τ_m in N·m
     m_i2t: float             # drive overload budget / its largest use over any interval (E8)
     m_thermal: float         # τ_rated / the largest RMS over a thermal time constant (E8)
     regen_energy: float      # J per cycle returned by the motor shaft, ∫ max(0, −τ_m ω_m) dt (E5)
@@ -37,6 +43,25 @@ def envelope_margin(trace: MotorTrace, torque_speed: tuple[tuple[float, float], 
     need = np.abs(trace.tau_m)
     with np.errstate(divide="ignore"):
         return float(np.min(np.where(need > 0, available / need, np.inf)))
+
+
+def operating_point(trace: MotorTrace, weights: np.ndarray) -> tuple[float, float]:
+    """(mean |ω_m|, RMS τ_m) over the cycle: the point a datasheet's S1 curve is read at."""
+    period = float(weights.sum())
+    return (float(weights @ np.abs(trace.omega_m)) / period,
+            float(np.sqrt(weights @ trace.tau_m ** 2 / period)))
+
+
+def s1_margin(point: tuple[float, float],
+              continuous: tuple[tuple[float, float], ...]) -> float:
+    """τ_S1(ω̄_m) / τ_m,rms, the S1 curve linear between its points (E3); NaN outside its first
+    and last points, where the datasheet rates no continuous torque (nothing is extrapolated)."""
+    speed, torque = np.array(continuous).T
+    mean_speed, rms = point
+    if not speed[0] <= mean_speed <= speed[-1]:
+        return float("nan")
+    available = float(np.interp(mean_speed, speed, torque))
+    return float("inf") if rms == 0 else available / rms
 
 
 def i2t_margin(tau_m: np.ndarray, weights: np.ndarray, tau_rated: float, tau_max: float,
@@ -84,9 +109,14 @@ def pair_details(axis: AxisCycle, t: np.ndarray, weights: np.ndarray, period: fl
     trace = motor_trace(axis, pds.j_m, Coupling.of(transmission, ideal), mode)
     power = trace.tau_m * trace.omega_m
     warnings = []
-    m_envelope = m_i2t = m_thermal = float("nan")
+    m_peak_curve = m_s1 = m_i2t = m_thermal = float("nan")
+    point = operating_point(trace, weights)
     if pds.torque_speed is not None:
-        m_envelope = envelope_margin(trace, pds.torque_speed)
+        m_peak_curve = envelope_margin(trace, pds.torque_speed)
+    if pds.torque_speed_continuous is not None:
+        m_s1 = s1_margin(point, pds.torque_speed_continuous)
+        if np.isnan(m_s1):
+            warnings.append(_outside_s1(pds, point[0]))
     if pds.peak_time_limit is not None:
         m_i2t = i2t_margin(trace.tau_m, weights, pds.tau_rated, pds.tau_max, pds.peak_time_limit)
     if pds.thermal_time_constant is not None:
@@ -97,7 +127,8 @@ def pair_details(axis: AxisCycle, t: np.ndarray, weights: np.ndarray, period: fl
                             f"time constant of {pds.id} ({pds.thermal_time_constant:.3g} s): the "
                             f"RMS criterion (3) alone may underestimate heating")
     return PairDetails(
-        trace=trace, m_envelope=m_envelope, m_i2t=m_i2t, m_thermal=m_thermal,
+        trace=trace, m_envelope=float(np.fmin(m_peak_curve, m_s1)), m_peak_curve=m_peak_curve,
+        m_s1=m_s1, operating_point=point, m_i2t=m_i2t, m_thermal=m_thermal,
         regen_energy=float(np.sum(weights * np.maximum(0.0, -power))),
         mean_power=float(np.sum(weights * power) / period),
         peak_power=float(np.max(np.abs(power))),
@@ -106,7 +137,15 @@ def pair_details(axis: AxisCycle, t: np.ndarray, weights: np.ndarray, period: fl
     )
 
 
+def _outside_s1(pds: Pds, mean_speed: float) -> str:
+    """The warning for a cycle whose mean motor speed the S1 curve does not reach."""
+    first, last = pds.torque_speed_continuous[0][0], pds.torque_speed_continuous[-1][0]
+    return (f"the cycle's mean motor speed ({figure(mean_speed * RPM)} rpm) is outside the S1 "
+            f"curve of {pds.id} ({figure(first * RPM)} to {figure(last * RPM)} rpm): the S1 check "
+            f"is not made, only the RMS check (3) against the rated torque")
+
+
 def needs_sample_checks(pds: Pds) -> bool:
     """Whether the catalogue gives this PDS any data for E3 or E8."""
-    return (pds.torque_speed is not None or pds.peak_time_limit is not None
-            or pds.thermal_time_constant is not None)
+    return (pds.torque_speed is not None or pds.torque_speed_continuous is not None
+            or pds.peak_time_limit is not None or pds.thermal_time_constant is not None)

@@ -104,7 +104,7 @@ class PairTable:
     m_t2n: np.ndarray
     m_n1max: np.ndarray
     m_n1n: np.ndarray
-    m_envelope: np.ndarray      # E3
+    m_envelope: np.ndarray      # E3, the peak curve at every sample and the S1 curve
     m_i2t: np.ndarray           # E8, drive overload budget
     m_thermal: np.ndarray       # E8, RMS over windows of the thermal time constant
     matchable: np.ndarray
@@ -180,7 +180,8 @@ REASONS = {
     "m_t2n": ("gearbox mean torque", "its T2N", "N·m"),
     "m_n1max": ("gearbox input speed", "its n1max", "rpm"),
     "m_n1n": ("gearbox mean input speed", "its n1N", "rpm"),
-    "m_envelope": ("torque exceeds the torque-speed envelope at speed (E3)", "", None),
+    "m_envelope": ("torque exceeds a torque-speed curve (E3: the peak curve at some sample, or "
+                   "the S1 curve at the mean speed)", "", None),
     "m_i2t": ("the drive's overload (I²t) budget is exceeded (E8)", "", None),
     "m_thermal": ("RMS torque over a thermal time constant exceeds rated (E8)", "", None),
 }
