@@ -122,16 +122,25 @@ def _one_sided_differences(t: np.ndarray, y: np.ndarray, period: float
 
     On a closed period the last row repeats the first state, so its neighbours are the first
     row's; on a wrapped one the last sample's forward neighbour is the first, one period later.
+    Each array is filled in place (an hour at 1 kHz is 29 MB a column: no shifted copies).
     """
     gap = period - (t[-1] - t[0])
     closed = gap <= 1e-12 * max(period, 1.0)
-    tt, yy = (t[:-1], y[:-1]) if closed else (t, y)
-    h1 = tt - np.concatenate(([tt[-1] - period], tt[:-1]))
-    h2 = np.concatenate((tt[1:], [tt[0] + period])) - tt
-    backward = (yy - np.concatenate(([yy[-1]], yy[:-1]))) / h1
-    forward = (np.concatenate((yy[1:], [yy[0]])) - yy) / h2
+    n = len(t) - 1 if closed else len(t)  # the samples of one period
+    h1, h2, backward, forward = (np.empty(len(t)) for _ in range(4))
+    np.subtract(t[1:n], t[:n - 1], out=h1[1:n])
+    h1[0] = t[0] - (t[n - 1] - period)
+    h2[:n - 1] = h1[1:n]
+    h2[n - 1] = (t[0] + period) - t[n - 1]
+    np.subtract(y[1:n], y[:n - 1], out=backward[1:n])
+    backward[0] = y[0] - y[n - 1]
+    forward[:n - 1] = backward[1:n]
+    forward[n - 1] = y[0] - y[n - 1]
+    np.divide(backward[:n], h1[:n], out=backward[:n])
+    np.divide(forward[:n], h2[:n], out=forward[:n])
     if closed:
-        backward, forward, h1, h2 = (np.append(a, a[0]) for a in (backward, forward, h1, h2))
+        for a in (backward, forward, h1, h2):
+            a[n] = a[0]
     return backward, forward, h1, h2
 
 
@@ -144,8 +153,11 @@ def alpha_mismatch(t: np.ndarray, omega: np.ndarray, alpha: np.ndarray, period: 
     alpha scores ~0 where a pointwise comparison with the central difference would not.
     """
     backward, forward, _, _ = _one_sided_differences(t, omega, period)
-    low, high = np.minimum(backward, forward), np.maximum(backward, forward)
-    return np.maximum(low - alpha, 0.0) + np.maximum(alpha - high, 0.0)
+    high = np.maximum(backward, forward)
+    low = np.minimum(backward, forward, out=backward)
+    below = np.maximum(np.subtract(low, alpha, out=low), 0.0, out=low)
+    above = np.maximum(np.subtract(alpha, high, out=high), 0.0, out=high)
+    return np.add(below, above, out=below)
 
 
 def build_cycle(name: str, t: np.ndarray, columns: Mapping[str, np.ndarray], *,

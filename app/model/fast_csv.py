@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterator
 
 import numpy as np
 
@@ -38,35 +38,64 @@ def read_plain_table(path: Path, check_header: Callable[[int, list[str]], None]
         return None
     if found is None:
         return None
-    head_line, header_text, data_lines = found
+    head_line, header_text, data_lines, start = found
     header = [h.strip() for h in next(csv.reader([header_text]))]
     check_header(head_line, header)
     import polars as pl
 
+    schema = {h: pl.Float64 for h in header}
+    columns = {h: np.empty(data_lines) for h in header}
+    row = 0
     try:
-        frame = pl.read_csv(path, has_header=False, skip_lines=head_line,
-                            schema={h: pl.Float64 for h in header}, n_rows=data_lines)
+        for chunk in _record_chunks(path, start):
+            rows = min(chunk.count(b"\n") + (not chunk.endswith(b"\n")), data_lines - row)
+            frame = pl.read_csv(chunk, has_header=False, schema=schema, n_rows=rows)
+            if frame.height != rows or frame.null_count().sum_horizontal().item():
+                return None
+            for h in header:
+                columns[h][row:row + rows] = frame.get_column(h).to_numpy()
+            row += rows
     except Exception:  # noqa: BLE001 - any fault: the per-line reader names it
         return None
-    if frame.height != data_lines or frame.null_count().sum_horizontal().item():
+    if row != data_lines:
         return None
-    columns = {h: frame.drop_in_place(h).to_numpy(writable=True) for h in header}
     return columns, np.arange(head_line + 1, head_line + 1 + data_lines)
 
 
-def _scan(path: Path) -> tuple[int, str, int] | None:
-    """(header line number, header text, number of records) of a plain table, or None: the
-    whole file is read once in chunks for NUL, non-ASCII, `#` or lone CR after the header, and
-    its line ends counted."""
-    head_line, header, records, tail = 0, None, 0, b""
+def _record_chunks(path: Path, start: int) -> Iterator[bytes]:
+    """The file from byte `start` on in pieces of about `SCAN_CHUNK` bytes that end at a line
+    end (the last one where the file ends): polars parses one at a time, so that memory holds
+    one piece and the columns, not the whole file and its parse."""
+    with path.open("rb") as f:
+        f.seek(start)
+        rest = b""
+        while chunk := f.read(SCAN_CHUNK):
+            chunk = rest + chunk
+            end = chunk.rfind(b"\n") + 1
+            if end:
+                chunk, rest = chunk[:end], chunk[end:]
+                yield chunk
+            else:
+                rest = chunk
+        if rest.strip():
+            yield rest
+
+
+def _scan(path: Path) -> tuple[int, str, int, int] | None:
+    """(header line number, header text, number of records, byte where the records start) of
+    a plain table, or None: the whole file is read once in chunks for NUL, non-ASCII, `#` or
+    lone CR after the header, and its line ends counted."""
+    head_line, header, records, tail, start = 0, None, 0, b"", 0
     with path.open("rb") as f:
         while chunk := f.read(SCAN_CHUNK):
             if b"\x00" in chunk or not chunk.isascii():
                 return None
             if header is None:
+                size = len(chunk)
                 head_line, header, chunk = _header(chunk)
                 if header is None:
                     return None
+                start = size - len(chunk)
             if b"#" in chunk or _lone_cr(tail, chunk):
                 return None
             records += chunk.count(b"\n")
@@ -76,7 +105,7 @@ def _scan(path: Path) -> tuple[int, str, int] | None:
     end = tail.rstrip()
     records += 1 if end and not tail[len(end):].count(b"\n") else 0  # last line without \n
     records -= max(tail[len(end):].count(b"\n") - 1, 0)              # blank lines at the end
-    return head_line, header, records
+    return head_line, header, records, start
 
 
 def _lone_cr(before: bytes, chunk: bytes) -> bool:

@@ -43,9 +43,11 @@ ODD = {
 }
 
 
-@pytest.fixture(autouse=True)
-def every_file_is_large(monkeypatch):
+@pytest.fixture(autouse=True, params=[fast_csv.SCAN_CHUNK, 97], ids=["one piece", "97-byte pieces"])
+def every_file_is_large(monkeypatch, request):
+    """Every file is read by polars, whole or in pieces that end mid-line (records span them)."""
     monkeypatch.setattr(fast_csv, "FAST_READ_BYTES", 0)
+    monkeypatch.setattr(fast_csv, "SCAN_CHUNK", request.param)
 
 
 def write(tmp_path: Path, text: str) -> Path:
