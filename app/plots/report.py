@@ -13,7 +13,7 @@ from typing import Mapping
 import numpy as np
 
 from app import __version__
-from app.engine.details import pair_details
+from app.engine.details import PairDetails, pair_details
 from app.engine.evaluate import RPM
 from app.engine.sensitivity import PAYLOAD_COLUMN, headroom
 from app.engine.study import Sizing, best_pairs, first_rejection
@@ -35,7 +35,7 @@ MARGIN_NAMES = {
     "m_t2n": "gearbox T2N (E4)",
     "m_n1max": "gearbox n1max (E4)",
     "m_n1n": "gearbox n1N (E4)",
-    "m_envelope": "torque-speed envelope (E3)",
+    "m_envelope": "torque-speed curves (E3)",
     "m_i2t": "drive I²t (E8)",
     "m_thermal": "thermal window (E8)",
 }
@@ -65,8 +65,9 @@ ASSUMPTIONS = (
     "The peak torque is checked exactly (E1, from the convex hull of the samples) and by the "
     "paper's upper bound (21); M_τ,ube is the more cautious of the two.",
     "Transmission: ratio i_t, inertia J_t at its input, efficiency η (and η_r when the "
-    "catalogue gives it). Gearbox limits (E4), torque-speed envelopes (E3) and drive I²t or "
-    "thermal windows (E8) are checked where the catalogue gives them.",
+    "catalogue gives it). Gearbox limits (E4), torque-speed curves (E3: the peak curve at every "
+    "sample, the S1 curve at the cycle's mean motor speed against its RMS torque) and drive I²t "
+    "or thermal windows (E8) are checked where the catalogue gives them.",
 )
 
 
@@ -166,10 +167,49 @@ def rejected_table(sizing: Sizing) -> Table:
                          "the feasibility interval (34), then the catalogue's ratios.")
 
 
-def warnings(sizing: Sizing, chosen: Mapping[str, tuple[int, int] | None]) -> list[str]:
+def chosen_details(sizing: Sizing, chosen: Mapping[str, tuple[int, int] | None]
+                   ) -> dict[str, PairDetails]:
+    """The engine's per-sample figures (E3, E5, E8, E9) of each axis's chosen pair."""
+    cycle = sizing.cycle
+    return {a.name: pair_details(a.axis, cycle.t, cycle.weights, cycle.period,
+                                 sizing.catalog.pds[pair[0]], sizing.catalog.transmissions[pair[1]],
+                                 a.stats.holding_torque, mode=sizing.mode)
+            for a in sizing.axes if (pair := chosen[a.name]) is not None}
+
+
+def curves_table(sizing: Sizing, chosen: Mapping[str, tuple[int, int] | None],
+                 details: Mapping[str, PairDetails]) -> Table | None:
+    """Per chosen pair whose PDS has a torque–speed curve, the E3 figures: the operating point
+    the S1 curve is read at and both margins; None when no chosen PDS has a curve."""
+    rows = []
+    for a in sizing.axes:
+        pair = chosen[a.name]
+        pds = None if pair is None else sizing.catalog.pds[pair[0]]
+        if pds is None or (pds.torque_speed is None and pds.torque_speed_continuous is None):
+            continue
+        d = details[a.name]
+        speed, rms = d.operating_point
+        s1 = (float(np.interp(speed, *np.array(pds.torque_speed_continuous).T))
+              if np.isfinite(d.m_s1) else math.nan)
+        rows.append((a.name, f"{pds.id} + {sizing.catalog.transmissions[pair[1]].id}",
+                     f"{speed * RPM:.0f}", f"{rms:.3f}", fmt(s1, 3), fmt(d.m_s1),
+                     fmt(d.m_peak_curve)))
+    if not rows:
+        return None
+    return Table(("axis", "pair", "mean |ω_m|\nrpm", "τ_m,rms\nN·m", "τ_S1\nN·m", "S1 margin",
+                  "peak-curve margin"), tuple(rows), (False, False) + (True,) * 5,
+                 "Torque–speed curves (E3): the S1 curve read at the cycle's mean motor speed, "
+                 "linear between the catalogue's points, against the RMS motor torque; the peak "
+                 "curve against |τ_m| at every sample. '–': no such curve, or the mean speed is "
+                 "outside the S1 curve's points (no S1 check; the warnings say so). The "
+                 "'envelope' margin above is the smaller of the two.")
+
+
+def warnings(sizing: Sizing, chosen: Mapping[str, tuple[int, int] | None],
+             details: Mapping[str, PairDetails] | None = None) -> list[str]:
     """Cycle notes, axes without a feasible pair, infeasible selections, per-pair warnings."""
     out = [f"cycle: {note}" for note in sizing.cycle.notes]
-    cycle = sizing.cycle
+    details = chosen_details(sizing, chosen) if details is None else details
     for a in sizing.axes:
         pair = chosen[a.name]
         if pair is None:
@@ -178,10 +218,7 @@ def warnings(sizing: Sizing, chosen: Mapping[str, tuple[int, int] | None]) -> li
         p, t = pair
         for reason in a.real.reasons(p, t):
             out.append(f"{a.name}: the selected pair fails: {reason}")
-        details = pair_details(a.axis, cycle.t, cycle.weights, cycle.period, sizing.catalog.pds[p],
-                               sizing.catalog.transmissions[t], a.stats.holding_torque,
-                               mode=sizing.mode)
-        out += [f"{a.name}: {w}" for w in details.warnings]
+        out += [f"{a.name}: {w}" for w in details[a.name].warnings]
     return out
 
 
@@ -220,7 +257,9 @@ def report_document(sizing: Sizing, inputs: tuple[InputFile, ...],
     if not auto:
         choice_text = "Every pair was selected on the command line."
     margins, motor = summary_tables(sizing, chosen)
-    notes = warnings(sizing, chosen)
+    details = chosen_details(sizing, chosen)
+    curves = curves_table(sizing, chosen, details)
+    notes = warnings(sizing, chosen, details)
     if notes:
         choice_text += f" {len(notes)} warning{'s' if len(notes) > 1 else ''} on the last page."
     sections = [
@@ -229,7 +268,8 @@ def report_document(sizing: Sizing, inputs: tuple[InputFile, ...],
                              if inputs else ()))),
         Section("Assumptions", (*(Paragraph(t) for t in ASSUMPTIONS), Paragraph(ERRATUM, "note"))),
         Section("Recommended pair per axis", (Paragraph(choice_text.strip()), margins,
-                                              *((motor, headroom_table(sizing, chosen))
+                                              *((motor, *((curves,) if curves else ()),
+                                                 headroom_table(sizing, chosen))
                                                 if motor.rows else ())), new_page=True),
         # the selected axes as selected; the others as `pick_pair` picks them, which is the
         # engine's best pair, or with none feasible the least bad one, marked NOT feasible
