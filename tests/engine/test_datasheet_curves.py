@@ -175,3 +175,15 @@ def test_thermal_warning_at_a_tenth_of_the_printed_time_constant(catalog, period
                            0.0)
     said = [w for w in details.warnings if "thermal time constant of 1FT7044-AK7 (2.1e+03 s)" in w]
     assert bool(said) == warned
+
+
+@pytest.mark.parametrize("pds_id", EXTRACTED)
+def test_thermal_window_of_every_motor_is_its_printed_time_constant(catalog, pds_id):
+    """A 60 s burst of 2 M0 in an hour at M0/2: the worst window is the burst and T_th − 60 s
+    after it, T_th as the extraction holds it (in s; the catalogue writes min)."""
+    m0, t_th = EXTRACTED[pds_id][0], EXTRACTED[pds_id][6]
+    cycle = hour_with_a_burst(60.0, 2 * m0, m0 / 2)
+    d = pair_details(cycle.axis("x"), cycle.t, cycle.weights, cycle.period,
+                     catalog.pds_by_id(pds_id), catalog.transmission_by_id("direct"), 0.0)
+    rms_window = math.sqrt((60 * 4 * m0 ** 2 + (t_th - 60) * m0 ** 2 / 4) / t_th)
+    assert d.m_thermal == pytest.approx(m0 / rms_window, rel=1e-5)
