@@ -52,16 +52,23 @@ def operating_point(trace: MotorTrace, weights: np.ndarray) -> tuple[float, floa
             float(np.sqrt(weights @ trace.tau_m ** 2 / period)))
 
 
+def s1_torque(speed: float, continuous: tuple[tuple[float, float], ...]) -> float:
+    """The S1 curve at `speed`, linear between its points; NaN outside its first and last
+    points, where the datasheet rates no continuous torque (nothing is extrapolated)."""
+    speeds, torques = np.array(continuous).T
+    if not speeds[0] <= speed <= speeds[-1]:
+        return float("nan")
+    return float(np.interp(speed, speeds, torques))
+
+
 def s1_margin(point: tuple[float, float],
               continuous: tuple[tuple[float, float], ...]) -> float:
-    """τ_S1(ω̄_m) / τ_m,rms, the S1 curve linear between its points (E3); NaN outside its first
-    and last points, where the datasheet rates no continuous torque (nothing is extrapolated)."""
-    speed, torque = np.array(continuous).T
+    """τ_S1(ω̄_m) / τ_m,rms at the operating point (E3); NaN where the curve does not reach."""
     mean_speed, rms = point
-    if not speed[0] <= mean_speed <= speed[-1]:
-        return float("nan")
-    available = float(np.interp(mean_speed, speed, torque))
-    return float("inf") if rms == 0 else available / rms
+    available = s1_torque(mean_speed, continuous)
+    if np.isnan(available):
+        return available
+    return available / rms if rms > 0 else float("inf")
 
 
 def i2t_margin(tau_m: np.ndarray, weights: np.ndarray, tau_rated: float, tau_max: float,

@@ -13,7 +13,7 @@ from typing import Mapping
 import numpy as np
 
 from app import __version__
-from app.engine.details import PairDetails, pair_details
+from app.engine.details import PairDetails, pair_details, s1_torque
 from app.engine.evaluate import RPM
 from app.engine.sensitivity import PAYLOAD_COLUMN, headroom
 from app.engine.study import Sizing, best_pairs, first_rejection
@@ -189,8 +189,8 @@ def curves_table(sizing: Sizing, chosen: Mapping[str, tuple[int, int] | None],
             continue
         d = details[a.name]
         speed, rms = d.operating_point
-        s1 = (float(np.interp(speed, *np.array(pds.torque_speed_continuous).T))
-              if np.isfinite(d.m_s1) else math.nan)
+        s1 = (math.nan if pds.torque_speed_continuous is None
+              else s1_torque(speed, pds.torque_speed_continuous))
         rows.append((a.name, f"{pds.id} + {sizing.catalog.transmissions[pair[1]].id}",
                      f"{speed * RPM:.0f}", f"{rms:.3f}", fmt(s1, 3), fmt(d.m_s1),
                      fmt(d.m_peak_curve)))
