@@ -14,6 +14,8 @@ from app.model.catalog import Pds, Transmission
 from app.model.cycle import AxisCycle
 from app.wording import figure
 
+#: Relative rounding of a computed mean speed: one at a curve's end point is on the curve.
+ROUNDING = 1e-12
 #: A cycle longer than this fraction of the motor's thermal time constant gets a warning (E8).
 THERMAL_FRACTION = 0.1
 
@@ -56,7 +58,7 @@ def s1_torque(speed: float, continuous: tuple[tuple[float, float], ...]) -> floa
     """The S1 curve at `speed`, linear between its points; NaN outside its first and last
     points, where the datasheet rates no continuous torque (nothing is extrapolated)."""
     speeds, torques = np.array(continuous).T
-    if not speeds[0] <= speed <= speeds[-1]:
+    if not speeds[0] * (1 - ROUNDING) <= speed <= speeds[-1] * (1 + ROUNDING):
         return float("nan")
     return float(np.interp(speed, speeds, torques))
 

@@ -71,6 +71,7 @@ def test_curve_ends_are_inside_and_no_torque_is_infinitely_far_from_the_curve():
     assert s1_margin((0.0, 2.0), S1) == 2.0
     assert s1_margin((6000 * RPM, 0.5), S1) == pytest.approx(2.0)
     assert s1_margin((100.0, 0.0), S1) == math.inf
+    assert s1_margin((6000 * RPM * (1 + 1e-15), 0.5), S1) == pytest.approx(2.0)  # rounding
     assert math.isnan(s1_margin((6000 * RPM * (1 + 1e-9), 0.5), S1))
 
 
