@@ -28,6 +28,9 @@
 #   - peak_time_limit (the drive's I2t time): printed for no motor-drive pair read.
 #   - Gearboxes for the Kollmorgen, Rexroth and Beckhoff motors: no document read says which
 #     gearbox the maker offers with which motor; those motors get only the direct coupling.
+#   - Multi-point S1 curves of the Siemens 1FK2/1FT2 on SINAMICS S210 (5 to 12 points each) exist
+#     in the same extraction, read off the vector graphs of catalogue D 32 by a script: not used,
+#     because they are not printed as numbers.
 #   - Earlier searches (Yaskawa Sigma-7 and Sigma-II, Mitsubishi HG-KN/HG-KR, Siemens 1FK7/1FW6,
 #     WITTENSTEIN alpha premo): curves only as graphs, or no thermal time constant or maximum
 #     speed printed.
