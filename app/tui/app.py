@@ -28,7 +28,8 @@ if TYPE_CHECKING:
 
 
 #: An example value per catalogue field for the edit prompt, in the field's own kind of unit.
-FIELD_EXAMPLES = {"J_m": "2.7e-5 kg*m**2", "J_t": "0.07e-4 kg*m**2", "omega_max": "6000 rpm",
+FIELD_EXAMPLES = {"name": "PDS 4 (Table 2)", "J_m": "2.7e-5 kg*m**2", "J_t": "0.07e-4 kg*m**2",
+                  "omega_max": "6000 rpm",
                   "n1max": "6000 rpm", "n1N": "3000 rpm", "tau_rated": "0.8 N*m",
                   "tau_max": "2 N*m", "T2max": "40 N*m", "T2N": "20 N*m", "ratio": "9",
                   "efficiency": "0.9 (no unit)", "efficiency_reverse": "0.85 (no unit)",
@@ -148,6 +149,7 @@ class KaplaneApp(App):
         except KaplaneError as exc:
             self.call_from_thread(self._start_failed, exc)
             return
+        self.call_from_thread(self._read_layouts, session)
         self.call_from_thread(self._started, session)
         rest = [p for p in self.cycle_paths if p != start]
         if rest:
@@ -189,6 +191,14 @@ class KaplaneApp(App):
             self._diagnose(self.measured, self.measured_pair,
                            "recorded in the trace" if self.measured_pair
                            == recorded_pair(self.measured) else "--pds/--transmission")
+
+    def _read_layouts(self, session) -> None:
+        """The sheets' layouts from the study file; a malformed one is told, and the sheets keep
+        their default columns."""
+        try:
+            session.read_layouts()
+        except KaplaneError as exc:
+            self.notify(f"Column layout not read: {exc}", severity="warning", timeout=8)
 
     def _start_failed(self, exc: KaplaneError) -> None:
         # the start screen's message, wherever the screen stack stands (a dialog may be up)
@@ -592,6 +602,7 @@ class KaplaneApp(App):
                 from app.defaults import DEFAULT_CATALOG
                 session = Session([loaded[1]], CatalogEditor.load(DEFAULT_CATALOG), self.start_mode)
                 session.sizing()
+                self.call_from_thread(self._read_layouts, session)
                 self.call_from_thread(self._started, session)
                 return
         except KaplaneError as exc:
@@ -628,6 +639,7 @@ class KaplaneApp(App):
             s.add_variant(value)
         else:
             s.replace_cycles([value])
+            self._read_layouts(s)
         self.study_changed()
         self.notify(f"Opened {value.path}")
 

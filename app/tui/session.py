@@ -13,6 +13,8 @@ from pathlib import Path
 
 from app.model.catalog_edit import CatalogEditor, Edit
 from app.model.cycle import LoadCycle, load_cycle
+from app.tui.sheet_layout import (SheetLayout, layouts_document, read_layouts, study_file,
+                                  write_layout)
 
 MODES = ("power-flow", "paper")
 #: Engine results kept for recent (cycle, catalogue, mode) combinations: undo is instant.
@@ -47,6 +49,8 @@ class Session:
         self.axis_index = 0
         self._sizings: dict[tuple, object] = {}
         self._stats: dict[int, tuple] = {}
+        #: The sheets' layouts (hidden columns, widths) by sheet name, as the study file holds.
+        self.layouts: dict[str, SheetLayout] = {}
 
     @classmethod
     def open(cls, cycle_paths: list[str | os.PathLike], catalog_path: str | os.PathLike,
@@ -54,6 +58,28 @@ class Session:
         """Load the cycles and the catalogue (a `KaplaneError` names a bad file)."""
         variants = [Variant(Path(p), load_cycle(p)) for p in cycle_paths]
         return cls(variants, CatalogEditor.load(catalog_path), mode)
+
+    def read_layouts(self) -> None:
+        """The sheets' layouts from the first cycle's study file (a `KaplaneError` names a
+        malformed one; the layouts are then the defaults)."""
+        self.layouts = {}
+        self.layouts = read_layouts(self.layout_file)
+
+    @property
+    def layout_file(self) -> Path:
+        """The study file the sheets' layouts are kept in: the first cycle's."""
+        return study_file(self.variants[0].path)
+
+    def set_layout(self, name: str, layout: SheetLayout) -> Path:
+        """A sheet's new layout, written to the study file at once (atomically); its path."""
+        self.layouts[name] = layout
+        write_layout(self.layout_file, name, layout)
+        return self.layout_file
+
+    def layouts_document(self, path: Path) -> dict:
+        """The study file's section of the sheets' layouts, when `path` is the file they are
+        kept in (so that another save of it keeps them); else {}."""
+        return layouts_document(self.layouts) if path == self.layout_file else {}
 
     # --- what is loaded -------------------------------------------------------------------
     @property
@@ -153,8 +179,10 @@ class Session:
         self.ideal = not self.ideal
 
     def replace_cycles(self, variants: list[Variant]) -> None:
+        """Another study (its layouts: `read_layouts`)."""
         self.variants, self.variant_index, self.axis_index = variants, 0, 0
         self._stats.clear()
+        self.layouts = {}
 
     def merge_variants(self, more: list[Variant], order: list[Path]) -> None:
         """Add variants loaded later (in the background), in `order`, keeping the current one."""

@@ -44,6 +44,9 @@ class Column:
     section: str | None = None           # "pds" | "transmissions" for editable columns
     numeric: bool = True
     frozen: bool = False
+    #: Widest the column is shown, its texts elided in the middle (sorting and search read them
+    #: whole); it gives way, down to a few cells, so that an axis's columns fit beside it.
+    max_width: int | None = None
 
 
 @dataclass(frozen=True)
@@ -96,7 +99,9 @@ def raw_cell(entry_raw: dict, field: str, si: float | None) -> Cell:
 # --- the triage sheet ---------------------------------------------------------------------
 
 def triage_columns(axis_names: tuple[str, ...]) -> list[Column]:
-    cols = [Column("pds", "PDS", numeric=False, frozen=True)]
+    cols = [Column("pds", "PDS", numeric=False, frozen=True),
+            Column("name", "name", "name", "pds", numeric=False, frozen=True,
+                   max_width=NAME_WIDTH)]
     for a in axis_names:
         cols += [Column(f"{a}.range", f"{a} i range", numeric=False),
                  Column(f"{a}.ratios", f"{a} ratios in", numeric=False),
@@ -120,6 +125,9 @@ def ratio_range_text(lo: float, hi: float) -> str:
 #: catalogue builds one row, not 2,000, and leaves the garbage collector little to scan. A row
 #: is a function of its key, so reusing it cannot change what the sheet shows.
 _LAST_TRIAGE: dict[tuple, dict[tuple, Row]] = {}
+#: Widest a PDS name is shown: the frozen id and name leave most of an 80-column terminal to the
+#: columns that scroll.
+NAME_WIDTH = 18
 #: The catalogue values the triage sheet shows, as (column key, Pds attribute).
 TRIAGE_FIELDS = (("tau_rated", "tau_rated"), ("tau_max", "tau_max"), ("J_m", "j_m"),
                  ("omega_max", "omega_max"))
@@ -167,7 +175,7 @@ def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) ->
                     why = f"{name}: {reason}"
                     break
         variant = None if variants is None else variants[p]
-        key = (p, pds.id, every[p], variant, why,
+        key = (p, pds.id, pds.name, every[p], variant, why,
                *[str(pds.raw.get(f)) for f, _ in TRIAGE_FIELDS],
                *[getattr(pds, attr) for _, attr in TRIAGE_FIELDS],
                *[axis[7][p] for axis in per_axis])
@@ -184,7 +192,8 @@ def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) ->
 def _triage_row(p: int, pds, per_axis, inside, every: bool, variant: bool | None,
                 why: str) -> Row:
     """The triage row of PDS `p` from the per-axis lists of `triage_rows`."""
-    cells: dict[str, Cell] = {"pds": Cell(pds.id, pds.id)}
+    cells: dict[str, Cell] = {"pds": Cell(pds.id, pds.id),
+                              "name": Cell(pds.name, pds.name or "—")}
     for name, lo, hi, start, end, worst, served, _ in per_axis:
         cells[f"{name}.range"] = Cell(lo[p] if lo[p] == lo[p] else math.inf,
                                       ratio_range_text(lo[p], hi[p]))

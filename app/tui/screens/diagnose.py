@@ -250,8 +250,10 @@ class DiagnoseScreen(StudyScreen):
         """The effects the cycle's saved study added, when it is about this trace and pair."""
         from app.diagnose.study import added_ids, load_study, study_path
 
+        from app.tui.sheet_layout import only_layouts
+
         path = study_path(cycle_path)
-        if not path.exists():
+        if not path.exists() or only_layouts(path):  # no diagnosis saved, the sheets' columns
             return {}
         try:
             doc = load_study(path)
@@ -401,8 +403,9 @@ class DiagnoseScreen(StudyScreen):
         catalog = relative(s.editor.path, folder) if s.editor.path else s.catalog.name
         path = study_path(s.variant.path)
         try:
-            save_study(path, study_document(self.view.diagnosis, s.variant.path.name, catalog,
-                                            relative(self.trace_path, folder)))
+            save_study(path, {**study_document(self.view.diagnosis, s.variant.path.name, catalog,
+                                               relative(self.trace_path, folder)),
+                              **s.layouts_document(path)})  # the sheets' columns stay
         except OSError as exc:
             self.app.push_screen(ErrorDialog("Could not save the study",
                                              f"{exc.filename}: {exc.strerror}"))

@@ -128,3 +128,35 @@ class InputDialog(ModalScreen[str | None]):
 
     def action_cancel(self) -> None:
         self.dismiss(None)
+
+
+class ColumnsDialog(ModalScreen[frozenset[str] | None]):
+    """Which columns a sheet shows: Space ticks or unticks the one under the cursor, Enter
+    applies (the keys of the unticked ones), Esc cancels (None)."""
+
+    BINDINGS = [Binding("enter", "apply", "Apply", id="dialog.apply", priority=True),
+                Binding("escape", "cancel", "Cancel", id="dialog.cancel")]
+    DEFAULT_CSS = "ColumnsDialog #columns-list { height: 1fr; }"
+
+    def __init__(self, columns, hidden: frozenset[str]) -> None:
+        """`columns`: the sheet's `Column`s that may be hidden."""
+        super().__init__()
+        self.columns, self.hidden = columns, hidden
+
+    def compose(self) -> ComposeResult:
+        from textual.widgets import SelectionList
+
+        with Vertical(classes="dialog picker"):
+            yield Label("Columns shown (remembered in the study)", classes="dialog-title")
+            yield SelectionList[str](*((c.label, c.key, c.key not in self.hidden)
+                                       for c in self.columns), id="columns-list")
+            yield Label("Space shows or hides · Enter applies · Esc cancels", classes="dialog-hint")
+
+    def action_apply(self) -> None:
+        from textual.widgets import SelectionList
+
+        shown = set(self.query_one("#columns-list", SelectionList).selected)
+        self.dismiss(frozenset(c.key for c in self.columns if c.key not in shown))
+
+    def action_cancel(self) -> None:
+        self.dismiss(None)

@@ -26,7 +26,8 @@ ALSO = (("Ctrl+P", "command palette: every action by name"),
 KEY_NAMES = {"question_mark": "?", "slash": "/", "plus": "+", "equals_sign": "=", "minus": "-",
              "left_square_bracket": "[", "right_square_bracket": "]", "escape": "Esc",
              "enter": "Enter", "delete": "Del", "colon": ":", "ctrl+s": "Ctrl+S",
-             "ctrl+r": "Ctrl+R", "left": "←", "right": "→", "up": "↑", "down": "↓"}
+             "ctrl+r": "Ctrl+R", "left": "←", "right": "→", "up": "↑", "down": "↓",
+             "less_than_sign": "<", "greater_than_sign": ">"}
 
 
 def binding_sources() -> list[tuple[str, type]]:

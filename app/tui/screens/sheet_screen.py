@@ -13,6 +13,7 @@ from textual.containers import Container
 from textual.widgets import Static
 
 from app.tui.screens.base import StudyScreen, cycle_layout
+from app.tui.sheet_layout import SheetLayout
 from app.tui.sheets import Column, Row, RowFilter
 from app.tui.widgets.footer import KeysFooter
 from app.tui.widgets.plot import PlotView
@@ -79,7 +80,13 @@ class SheetScreen(StudyScreen):
         return rows
 
     # --- drawing --------------------------------------------------------------------------
+    @property
+    def layout_name(self) -> str:
+        """The sheet's name in the study file's layouts: "triage", "pairs"."""
+        return self.SHEET_ID.removesuffix("-sheet")
+
     def refresh_study(self) -> None:
+        self.sheet.sheet_layout = self.session.layouts.get(self.layout_name, SheetLayout())
         rows = self.all_rows()
         self.sheet.show(self.columns(), [r for r, seen in zip(rows, self.filter_rows(rows))
                                          if self.filter.keep(seen)])
@@ -110,6 +117,18 @@ class SheetScreen(StudyScreen):
     def on_descendant_focus(self) -> None:
         if self._status:
             self._show_status()
+
+    def on_sheet_layout_changed(self, event: Sheet.LayoutChanged) -> None:
+        """Keep the new layout in the session and the study file (a failure to write is told,
+        the layout stays for the session)."""
+        from app.model.errors import KaplaneError
+
+        try:
+            path = self.session.set_layout(self.layout_name, event.layout)
+        except (KaplaneError, OSError) as exc:
+            self.notify(f"Columns not saved: {exc}", severity="warning", timeout=6)
+            return
+        self.notify(f"Columns saved in {path.name}", timeout=2)
 
     def on_sheet_row_chosen(self, event: Sheet.RowChosen) -> None:
         if event.key != self._plotted:  # the first row's arrival after a redraw draws nothing new

@@ -3,7 +3,8 @@ left while the rest scrolls, sort by the cursor's column (marked ▲/▼ in the 
 earlier sorts order the ties), search with `/`, `n`, `N` and a jump to a row by id with `:`,
 margins coloured by class with their glyph in the text, the cursor kept on its row across
 refreshes, at most `MAX_ROWS` rows in the table; a refresh with the same rows rewrites only the
-cells that changed."""
+cells that changed. Columns can be hidden (`H`) and narrowed or widened (`<`, `>`): the sheet's
+`SheetLayout`, which it posts when the user changes it."""
 
 from __future__ import annotations
 
@@ -15,6 +16,8 @@ from textual.geometry import Region
 from textual.message import Message
 from textual.widgets import DataTable
 
+from app.tui.elide import elide_middle
+from app.tui.sheet_layout import SheetLayout
 from app.tui.sheets import Column, Row, sort_rows
 
 #: Rows put in the table at once; sorting and filtering act on all rows, the table shows the
@@ -27,6 +30,10 @@ KIND_STYLES = {"fail": "bold rgb(255,95,95)", "tight": "rgb(240,200,60)",
 MONO_STYLES = {"fail": "bold reverse", "tight": "bold", "comfortable": "", "": ""}
 #: Sorts remembered (the last one leads, the earlier ones order its ties).
 SORT_DEPTH = 3
+#: Fewest cells a column that gives way (`Column.max_width`) is narrowed to.
+MIN_ELASTIC = 6
+#: Cells `<` and `>` take off or add to a column.
+WIDTH_STEP = 2
 
 
 def _shown(cell) -> tuple[str, str] | None:
@@ -54,6 +61,12 @@ class Sheet(DataTable):
         Binding("N", "find_next(-1)", "Previous match", id="sheet.previous", show=False),
         Binding("colon", "goto", "Go to row", id="sheet.goto", show=False,
                 tooltip="Jump to a row by its id (e.g. PDS4, G9 or PDS4/G9)"),
+        Binding("H", "columns", "Columns", id="sheet.columns", show=False,
+                tooltip="Hide or show columns (remembered in the study)"),
+        Binding("less_than_sign", "width(-1)", "Narrower", id="sheet.narrower", show=False,
+                tooltip="Narrow the cursor's column (remembered in the study)"),
+        Binding("greater_than_sign", "width(1)", "Wider", id="sheet.wider", show=False,
+                tooltip="Widen the cursor's column (remembered in the study)"),
     ]
 
     class RowChosen(Message):
@@ -64,9 +77,24 @@ class Sheet(DataTable):
             self.sheet = sheet
             self.key = key
 
+    class LayoutChanged(Message):
+        """The user hid, showed, narrowed or widened columns: the sheet's layout now."""
+
+        def __init__(self, sheet: "Sheet", layout: SheetLayout) -> None:
+            super().__init__()
+            self.sheet = sheet
+            self.layout = layout
+
     def __init__(self, **kwargs) -> None:
         super().__init__(cursor_type="cell", zebra_stripes=True, **kwargs)
         self.columns_spec: list[Column] = []
+        #: Every column the sheet was given, hidden ones included (`columns_spec`: those shown).
+        self.all_columns: list[Column] = []
+        self.sheet_layout = SheetLayout()
+        #: Widths fitted to the terminal for the columns that give way, and the width each
+        #: column of fixed width is shown at ({key: cells}; the others take their content's).
+        self.fitted: dict[str, int] = {}
+        self._widths: dict[str, int] = {}
         self.rows_model: list[Row] = []
         self.all_rows: list[Row] = []
         #: (column key, descending) of the sorts asked for, the leading one last.
@@ -99,6 +127,9 @@ class Sheet(DataTable):
         """Replace the content; the cursor stays on row `keep` (or its current row) and column."""
         keep = keep or (self.current_row.key if self.current_row else None)
         col = self.cursor_column
+        self.all_columns = columns
+        hidden = self.sheet_layout.hidden
+        columns = [c for i, c in enumerate(columns) if i == 0 or c.key not in hidden]
         keys = {c.key for c in columns}
         for key, reverse in self.sorts:
             if key in keys:
@@ -114,8 +145,9 @@ class Sheet(DataTable):
             self.clear(columns=False)
         else:
             self.clear(columns=True)
+            self._widths = self._fixed_widths(columns, rows)
             for c in columns:
-                self.add_column(self._header(c), key=c.key)
+                self.add_column(self._header(c), key=c.key, width=self._widths.get(c.key))
             self.fixed_columns = next((i for i, c in enumerate(columns) if not c.frozen),
                                       len(columns))
         if not (same_columns and same_rows):
@@ -123,6 +155,24 @@ class Sheet(DataTable):
         target = next((i for i, r in enumerate(rows) if r.key == keep), 0)
         if rows:
             self.move_cursor(row=target, column=min(col, len(columns) - 1), animate=False)
+
+    def _fixed_widths(self, columns: list[Column], rows: list[Row]) -> dict[str, int]:
+        """The columns shown at a fixed width: those the user sized, and those that give way
+        (at most their `max_width`, or what `reveal` fitted, never wider than their texts)."""
+        out = {}
+        for c in columns:
+            if c.key in self.sheet_layout.widths:
+                out[c.key] = self.sheet_layout.widths[c.key]
+            elif c.max_width:
+                texts = [r.cells[c.key].text for r in rows if c.key in r.cells]
+                natural = max(map(cell_len, texts + [c.label]))
+                out[c.key] = min(natural, self.fitted.get(c.key, c.max_width))
+        return out
+
+    def relayout(self) -> None:
+        """Build the table again with the layout and widths as they are now."""
+        columns, self.columns_spec = self.all_columns, []
+        self.show(columns, self.all_rows)
 
     def _update_changed(self, old_rows: list[Row]) -> None:
         """Rewrite only the cells whose text or class changed (the same rows in the same order):
@@ -146,7 +196,9 @@ class Sheet(DataTable):
         if cell is None:
             return Text("")
         styles = MONO_STYLES if self.app.no_color else KIND_STYLES
-        return Text(cell.text, style=styles.get(cell.kind, ""),
+        width = self._widths.get(column.key)
+        text = cell.text if width is None else elide_middle(cell.text, width)
+        return Text(text, style=styles.get(cell.kind, ""),
                     justify="right" if column.numeric else "left")
 
     def move_to_key(self, key: str) -> bool:
@@ -159,7 +211,29 @@ class Sheet(DataTable):
 
     def reveal(self, keys: list[str]) -> None:
         """Scroll the columns with these keys into view beside the frozen ones (the first of
-        them at least, when they do not all fit)."""
+        them at least, when they do not all fit); a frozen column that gives way is narrowed
+        (down to `MIN_ELASTIC`) so that they fit, or widened again when there is room."""
+        index = [i for i, c in enumerate(self.columns_spec) if c.key in keys]
+        if not index:
+            return
+        frozen = self.columns_spec[:self.fixed_columns]
+        elastic = [c for c in frozen if c.max_width and c.key not in self.sheet_layout.widths]
+        if elastic:
+            def width(i: int) -> int:
+                return self.columns[self.columns_spec[i].key].get_render_width(self)
+            need = sum(width(i) for i in index)
+            room = self.scrollable_content_region.width - sum(width(i)
+                                                              for i in range(len(frozen)))
+            c = elastic[0]
+            now = self._widths[c.key]
+            self.fitted[c.key] = max(MIN_ELASTIC, min(c.max_width, now + room - need))
+            if self._fixed_widths([c], self.rows_model)[c.key] != now:
+                self.relayout()
+                self.call_after_refresh(self._scroll_columns, keys)
+                return
+        self._scroll_columns(keys)
+
+    def _scroll_columns(self, keys: list[str]) -> None:
         index = [i for i, c in enumerate(self.columns_spec) if c.key in keys]
         if not index:
             return
@@ -169,6 +243,30 @@ class Sheet(DataTable):
         width = min(last.right - first.x, max(1, self.scrollable_content_region.width - frozen))
         self.scroll_to_region(Region(first.x, int(self.scroll_y), width, 1),
                               spacing=self._get_fixed_offset(), animate=False, force=True)
+
+    # --- layout: hidden columns and widths ------------------------------------------------
+    def set_layout(self, layout: SheetLayout) -> None:
+        """Show the sheet with this layout and post it (when it changed)."""
+        if layout != self.sheet_layout:
+            self.sheet_layout = layout
+            self.relayout()
+            self.post_message(self.LayoutChanged(self, layout))
+
+    def action_columns(self) -> None:
+        from app.tui.screens.dialogs import ColumnsDialog
+
+        def done(hidden: frozenset[str] | None) -> None:
+            if hidden is not None:
+                self.set_layout(self.sheet_layout.with_hidden(hidden))
+        self.app.push_screen(ColumnsDialog(self.all_columns[1:], self.sheet_layout.hidden), done)
+
+    def action_width(self, step: int) -> None:
+        c = self.current_column
+        if c is None:
+            return
+        shown = self.columns[c.key].get_render_width(self) - 2 * self.cell_padding
+        now = self._widths.get(c.key, shown)
+        self.set_layout(self.sheet_layout.with_width(c.key, now + step * WIDTH_STEP))
 
     def action_sort(self) -> None:
         c = self.current_column
