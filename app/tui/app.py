@@ -133,6 +133,12 @@ class KaplaneApp(App):
         self.start_mode = mode
         self.session = None
 
+    @property
+    def monochrome(self) -> bool:
+        """Whether the screen shows no colour (NO_COLOR, or a terminal without colours): the
+        sheets and plots then carry their meaning by glyph and emphasis alone."""
+        return self.no_color or self.console.color_system is None
+
     # --- start-up -------------------------------------------------------------------------
     def on_mount(self) -> None:
         self.push_screen(StartScreen())

@@ -23,6 +23,9 @@ from app.tui.widgets.braille import DASH_PATTERNS, BrailleCanvas
 #: Terminal glyph of each spec marker; distinct shapes so that monochrome terminals still tell them apart.
 MARKER_GLYPHS = {"o": "●", "s": "■", "^": "▲", "v": "▼", "x": "×", "+": "+", "D": "◆", "*": "*"}
 HIGHLIGHT_GLYPH = "◉"
+#: Without colour the shaded (non-acceptable) region is this glyph in every other cell that no
+#: line or point lights nor touches on its row, so that it never merges with a curve's dots.
+MONO_HATCH = "╱"
 #: Data rows a panel keeps at least: a legend that would leave fewer collapses to its hint.
 MIN_PLOT_ROWS = 6
 
@@ -202,8 +205,11 @@ def series_sample(style: str, width: int = 4) -> str:
     return "".join(c.chars()[0])
 
 
-def polygon_sample(width: int = 2) -> str:
-    """The legend swatch of a shaded region: the plot's own dot texture."""
+def polygon_sample(width: int = 2, mono: bool = False) -> str:
+    """The legend swatch of a shaded region: the plot's own dot texture (its glyph without
+    colour)."""
+    if mono:
+        return MONO_HATCH * width
     c = BrailleCanvas(width, 1)
     w = 2 * width
     c.fill_polygon(np.array([-1.0, w + 1, w + 1, -1.0]), np.array([-1.0, -1.0, 5.0, 5.0]), 0)
@@ -213,9 +219,9 @@ def polygon_sample(width: int = 2) -> str:
 LEGEND_HINT = [("(L: legend)", "grey")]
 
 
-def legend_height(panel: Panel, width: int) -> int:
+def legend_height(panel: Panel, width: int, mono: bool = False) -> int:
     """Lines the panel's legend takes at this width."""
-    return len(_pack_legend(_legend_entries(panel), width))
+    return len(_pack_legend(_legend_entries(panel, mono), width))
 
 
 def legend_fits(legend_rows: int, height: int) -> bool:
@@ -257,14 +263,15 @@ def title_line(panel: Panel, width: int) -> str:
 
 def draw_panel(panel: Panel, width: int, height: int, zoom: Zoom = Zoom(),
                highlight: str | None = None, legend: bool | str | None = True,
-               legend_rows: int = 0) -> PanelRaster:
+               legend_rows: int = 0, mono: bool = False) -> PanelRaster:
     """Draw `panel` into `width` × `height` cells; `highlight` is the key of the marker to ring.
     `legend=None` shows the legend only if it takes at most a quarter of the height (else a
     one-line hint, which `legend="hint"` asks for directly), so small terminals keep room for
     the data; `legend_rows` reserves at least
-    that many legend lines, so panels side by side keep their axes level."""
+    that many legend lines, so panels side by side keep their axes level. `mono`: drawn for a
+    terminal without colour (the shaded region in `MONO_HATCH`, not braille)."""
     view = zoom.apply(default_view(panel))
-    entries = _legend_entries(panel) if legend not in (False, "hint") else []
+    entries = _legend_entries(panel, mono) if legend not in (False, "hint") else []
     legend_lines = _pack_legend(entries, width)
     if legend == "hint" or (legend is None and len(legend_lines) > height // 4) or \
             (len(legend_lines) > 1 and not legend_fits(max(len(legend_lines), legend_rows), height)):
@@ -285,11 +292,12 @@ def draw_panel(panel: Panel, width: int, height: int, zoom: Zoom = Zoom(),
     _put(raster, 0, 0, title, None)
 
     canvas = BrailleCanvas(cols, rows)
+    shade = BrailleCanvas(cols, rows) if mono else canvas  # without colour: apart, see below
     frame = (view, panel.xscale, panel.yscale, rows, cols)
     layers: list[tuple[str, str]] = []  # (key, colour) per canvas layer
     for poly in panel.polygons:
         px, py = _to_pixels(frame, poly.x, poly.y)
-        canvas.fill_polygon(px, py, len(layers))
+        shade.fill_polygon(px, py, len(layers))
         layers.append((poly.label or "region", poly.color))
     for line, style in zip(panel.lines, line_styles(panel)):
         if line.axis == "y":
@@ -312,8 +320,17 @@ def draw_panel(panel: Panel, width: int, height: int, zoom: Zoom = Zoom(),
     top = [layers[i][1] for i in canvas.layer[lit]]
     sub = colors[r0:r0 + rows, c0:c0 + cols]
     sub[lit] = top
+    if shade is not canvas:
+        grid = np.add.outer(np.arange(rows), np.arange(cols)) % 2 == 0
+        beside = np.zeros_like(lit)  # a blank cell either side of a line keeps it one line
+        beside[:, 1:] |= lit[:, :-1]
+        beside[:, :-1] |= lit[:, 1:]
+        hatch = (shade.layer >= 0) & ~lit & ~beside & grid
+        chars[r0:r0 + rows, c0:c0 + cols][hatch] = MONO_HATCH
+        sub[hatch] = [layers[i][1] for i in shade.layer[hatch]]
+    masks = {**shade.masks, **canvas.masks}
     for i, (key, _) in enumerate(layers):
-        rr, cc = np.nonzero(canvas.masks.get(i, np.zeros((0, 0), dtype=bool)))
+        rr, cc = np.nonzero(masks.get(i, np.zeros((0, 0), dtype=bool)))
         raster.owners.setdefault(key, set()).update(zip((rr + r0).tolist(), (cc + c0).tolist()))
 
     _draw_markers(raster, panel, frame, highlight)
@@ -347,7 +364,7 @@ def _blank(r: PanelRaster, row: int, col: int) -> bool:
     if not (0 <= row < r.chars.shape[0] and 0 <= col < r.chars.shape[1]):
         return True
     ch = r.chars[row, col]
-    return ch == " " or 0x2800 <= ord(ch[0]) <= 0x28FF
+    return ch in (" ", MONO_HATCH) or 0x2800 <= ord(ch[0]) <= 0x28FF
 
 
 def _free(r: PanelRaster, row: int, col: int, n: int, beside: int | None = None) -> bool:
@@ -503,7 +520,7 @@ def _draw_axes(r: PanelRaster, panel: Panel, margin: int, rows: int, cols: int) 
             last_end = start + len(text)
 
 
-def _legend_entries(panel: Panel) -> list[tuple[str, str, str]]:
+def _legend_entries(panel: Panel, mono: bool = False) -> list[tuple[str, str, str]]:
     """(swatch, label, colour) for every labelled element, in drawing order."""
     out = []
     styles = [s.style for s in panel.series]
@@ -516,7 +533,7 @@ def _legend_entries(panel: Panel) -> list[tuple[str, str, str]]:
             out.append((MARKER_GLYPHS.get(m.marker, "●"), m.label, m.color))
     for p in panel.polygons:
         if p.label:
-            out.append((polygon_sample(), p.label, p.color))
+            out.append((polygon_sample(mono=mono), p.label, p.color))
     for line, style in zip(panel.lines, line_styles(panel)):
         if line.label:
             out.append((series_sample(style), line.label, line.color))

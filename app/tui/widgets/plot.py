@@ -122,7 +122,8 @@ class PlotView(Widget, can_focus=True):
         boxes = panel_boxes(self.figure, only, width, height)
         panels = self.figure.panels
         # one legend decision and height for all panels, so their axes stay level
-        rows = max(legend_height(panels[i], w) for i, _, _, w, _ in boxes)
+        mono = self.app.monochrome
+        rows = max(legend_height(panels[i], w, mono) for i, _, _, w, _ in boxes)
         legend = self.legend
         shortest = min(h for *_, h in boxes)
         if legend is None:
@@ -130,14 +131,15 @@ class PlotView(Widget, can_focus=True):
         if legend is True and rows > 1 and not legend_fits(rows, shortest):
             legend = "hint"  # the data keeps its rows; the legend collapses first
         rows = rows if legend is True else int(legend == "hint")
-        return [(r, c, draw_panel(panels[i], w, h, self.zoom, self.highlight, legend, rows))
+        return [(r, c, draw_panel(panels[i], w, h, self.zoom, self.highlight, legend, rows, mono))
                 for i, r, c, w, h in boxes]
 
     def render_line(self, y: int) -> Strip:
         """Row `y` of the drawn panels (Textual's line API: segments straight from the rasters,
         drawn once per change of figure, view or size)."""
         width, height, base = self.size.width, self.size.height, self.visual_style.rich_style
-        state = (self.highlight, self.only, self.zoom, self.legend, width, height, base)
+        state = (self.highlight, self.only, self.zoom, self.legend, width, height, base,
+                 self.app.monochrome)
         if self._drawn is None or self._drawn[0] is not self.figure or self._drawn[1] != state:
             self._rasters = self.draw(width, height)
             self._lines = self._strips(width, height, base)

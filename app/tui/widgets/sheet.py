@@ -195,7 +195,7 @@ class Sheet(DataTable):
     def _cell(self, cell, column: Column) -> Text:
         if cell is None:
             return Text("")
-        styles = MONO_STYLES if self.app.no_color else KIND_STYLES
+        styles = MONO_STYLES if self.app.monochrome else KIND_STYLES
         width = self._widths.get(column.key)
         text = cell.text if width is None else elide_middle(cell.text, width)
         return Text(text, style=styles.get(cell.kind, ""),
