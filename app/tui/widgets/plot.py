@@ -114,15 +114,16 @@ class PlotView(Widget, can_focus=True):
         self._lines: list[Strip] = []
         self._drawn: tuple | None = None
 
-    def draw(self, width: int, height: int) -> list[tuple[int, int, PanelRaster]]:
-        """Draw the shown panels for an area of `width` × `height` cells: (row, col, raster)."""
+    def draw(self, width: int, height: int,
+             mono: bool = False) -> list[tuple[int, int, PanelRaster]]:
+        """Draw the shown panels for an area of `width` × `height` cells: (row, col, raster);
+        `mono` for a screen without colour."""
         if self.figure is None or not self.figure.panels or width < 8 or height < 5:
             return []
         only = self.only if self.only is None or self.only < len(self.figure.panels) else 0
         boxes = panel_boxes(self.figure, only, width, height)
         panels = self.figure.panels
         # one legend decision and height for all panels, so their axes stay level
-        mono = self.app.monochrome
         rows = max(legend_height(panels[i], w, mono) for i, _, _, w, _ in boxes)
         legend = self.legend
         shortest = min(h for *_, h in boxes)
@@ -138,10 +139,10 @@ class PlotView(Widget, can_focus=True):
         """Row `y` of the drawn panels (Textual's line API: segments straight from the rasters,
         drawn once per change of figure, view or size)."""
         width, height, base = self.size.width, self.size.height, self.visual_style.rich_style
-        state = (self.highlight, self.only, self.zoom, self.legend, width, height, base,
-                 self.app.monochrome)
+        mono = self.app.monochrome
+        state = (self.highlight, self.only, self.zoom, self.legend, width, height, base, mono)
         if self._drawn is None or self._drawn[0] is not self.figure or self._drawn[1] != state:
-            self._rasters = self.draw(width, height)
+            self._rasters = self.draw(width, height, mono)
             self._lines = self._strips(width, height, base)
             self._drawn = (self.figure, state)
         return self._lines[y] if y < len(self._lines) else Strip.blank(width, base)
