@@ -31,7 +31,10 @@ SMOOTHING_SPAN = (1e-4, 0.05)
 #: The highest cogging order searched.
 ORDER_MAX = 120
 #: Cogging is searched only at orders whose period the motor angle crosses this many times.
-MIN_COGGING_PERIODS = 3.0
+MIN_COGGING_PERIODS = 2.0
+#: Samples the cogging orders are screened on, and the powers of e^{iθ} formed at a time.
+COGGING_SAMPLES = 8192
+POWER_BLOCK = 32
 #: A resonance is searched only at spectral lines this many times the median residual spectrum.
 LINE_RATIO = 8.0
 
@@ -445,6 +448,31 @@ class Efficiency(Effect):
         return {}, np.array([1.0 / eta_f - 1.0 / sig.source.eta, eta_r - sig.source.eta_r])
 
 
+def sinusoid_gains(theta: np.ndarray, r: np.ndarray, orders: np.ndarray) -> np.ndarray:
+    """For each integer order n, the drop in Σr² that a·sin(nθ) + b·cos(nθ) fitted by least
+    squares gives; the sums come from the powers of e^{iθ} (one product per order, no sines)."""
+    z = np.exp(1j * theta)
+    top = int(np.max(orders))
+    with_r = np.zeros(2 * top + 1, dtype=complex)  # Σ e^{inθ} r
+    alone = np.zeros(2 * top + 1, dtype=complex)  # Σ e^{inθ}
+    rc = r.astype(complex)
+    block = np.empty((POWER_BLOCK, z.size), dtype=complex)
+    w = np.ones_like(z)
+    for first in range(1, 2 * top + 1, POWER_BLOCK):
+        rows = min(POWER_BLOCK, 2 * top + 1 - first)
+        for k in range(rows):
+            w = block[k] = w * z
+        with_r[first:first + rows] = block[:rows] @ rc
+        alone[first:first + rows] = block[:rows].sum(axis=1)
+    n = orders.astype(int)
+    c2, vr = alone[2 * n], with_r[n]  # Σ e^{2inθ}; Σ cos nθ r + i Σ sin nθ r
+    ss, cc, sc = 0.5 * (theta.size - c2.real), 0.5 * (theta.size + c2.real), 0.5 * c2.imag
+    det = ss * cc - sc ** 2
+    quad = cc * vr.imag ** 2 - 2 * sc * vr.imag * vr.real + ss * vr.real ** 2
+    # a sinusoid the samples cannot tell from zero (det ≈ 0) explains nothing
+    return np.where(det > 1e-12 * theta.size ** 2, quad / np.where(det > 0, det, 1.0), 0.0)
+
+
 class Cogging(Effect):
     id = "cogging"
     title = "cogging torque"
@@ -453,27 +481,28 @@ class Cogging(Effect):
     follows = "the motor angle"
     params = (ParamSpec("amplitude", "N*m", "ripple amplitude", "0 … τ_max of the PDS"),
               ParamSpec("order", "1", "periods per motor revolution", "1 … 120, an integer whose "
-                        "period the motor crosses at least 3 times"),
+                        "period the motor crosses at least twice"),
               ParamSpec("phase", "rad", "phase at angle 0", "−π … π"))
     nonlinear = ("order",)
     discrete = ("order",)
 
     def nl_grid(self, sig, residual):
-        """The three orders with most residual power: the residual binned by motor angle (mod
-        one revolution), Fourier-transformed in angle, up to the order the sampling resolves and
-        from the order whose period the angle travelled crosses `MIN_COGGING_PERIODS` times (a
-        slow function of the angle, e.g. a gravity error, is not cogging)."""
+        """The three orders with most residual power: for each order, the share of the residual
+        a sinusoid of the motor angle explains (least squares, on an even spread of at most
+        `COGGING_SAMPLES` samples; a binned Fourier transform smears orders when the angle
+        covers part of a revolution), up to the order the sampling resolves and from the order
+        whose period the angle travelled crosses `MIN_COGGING_PERIODS` times (a slow function of
+        the angle, e.g. a gravity error, is not cogging)."""
         nyquist = int(0.8 * np.pi * sig.sample_rate / sig.source.omega_ref)
         n_max = max(1, min(ORDER_MAX, nyquist))
         travel = float(np.max(sig.theta_m) - np.min(sig.theta_m))
         n_min = int(np.ceil(2 * np.pi * MIN_COGGING_PERIODS / max(travel, 1e-300)))
         if n_min > n_max:
             return []
-        bins = 8 * ORDER_MAX
-        k = (np.mod(sig.theta_m, 2 * np.pi) * (bins / (2 * np.pi))).astype(np.int64) % bins
-        power = np.abs(np.fft.rfft(np.bincount(k, weights=residual, minlength=bins)))[1:n_max + 1]
-        power[: n_min - 1] = -1.0
-        return [{"order": float(n + 1)} for n in np.argsort(power)[::-1][:3] if power[n] >= 0]
+        pick = np.unique(np.linspace(0, residual.size - 1, COGGING_SAMPLES).astype(np.int64))
+        orders = np.arange(n_min, n_max + 1, dtype=float)
+        power = sinusoid_gains(sig.theta_m[pick], residual[pick], orders)
+        return [{"order": float(orders[k])} for k in np.argsort(power)[::-1][:3]]
 
     def columns(self, sig, nl):
         a = nl["order"] * sig.theta_m

@@ -21,6 +21,9 @@ from app.diagnose.signals import CycleSignals, Signals
 COVERAGE = 3.0
 #: Scans project on a random subset of this many samples when the trace is longer.
 SCAN_SAMPLES = 20000
+#: Passes of `polish` at most, and the error drop (share of σ² per sample) worth another.
+POLISH_PASSES = 3
+MIN_POLISH_GAIN = 0.01
 #: A scan stops refining what explains less than this share of the noise variance.
 SCAN_FLOOR = 0.005
 MIN_BLOCK_FOLDS = 5
@@ -223,12 +226,27 @@ class AxisProblem:
 
     def polish(self, terms: list[Term]) -> list[Term]:
         """Every term's nonlinear parameters refitted with all the others in (a smoothing speed
-        or shape chosen before a later effect came in is chosen again with it)."""
-        for ti in range(len(terms)):
-            e, nl = terms[ti]
-            options = [self.refine(terms[:ti] + [(e, alt)] + terms[ti + 1:], index=ti)
-                       for alt in e.alternatives(nl)]
-            terms = min(options, key=lambda t: self.fit(t, detail=False).sse)
+        or shape chosen before a later effect came in is chosen again with it, from its current
+        values and from a fresh scan on top of the others: a refinement alone moves a smoothing
+        speed by at most a factor of 4); a second pass when the first lowered the error by more
+        than the noise (a lag and a smoothing speed move each other)."""
+        sse = self.fit(terms, detail=False).sse
+        for _ in range(POLISH_PASSES):
+            for ti in range(len(terms)):
+                e, nl = terms[ti]
+                starts = e.alternatives(nl)
+                if e.nonlinear or e.shift:
+                    others = terms[:ti] + terms[ti + 1:]
+                    fresh = self.scan(others, e, self.fit(others))
+                    if fresh is not None:
+                        starts.append(fresh)
+                options = [self.refine(terms[:ti] + [(e, alt)] + terms[ti + 1:], index=ti)
+                           for alt in starts]
+                terms = min(options, key=lambda t: self.fit(t, detail=False).sse)
+            new = self.fit(terms, detail=False).sse
+            if sse - new < MIN_POLISH_GAIN * self.noise ** 2 * self.n:
+                break
+            sse = new
         return terms
 
     def contribution(self, fit: Fit, ti: int) -> np.ndarray:

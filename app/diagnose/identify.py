@@ -237,6 +237,20 @@ def confirmed(problem: AxisProblem, terms: list[Term], selected: list[Term],
     return terms, selected
 
 
+def promising(problem: AxisProblem, terms: list[Term], base: Fit,
+              kinds: Sequence[str]) -> list[str]:
+    """The `LATER_ROUND_FITS` kinds whose column (nonlinear parameters scanned) explains most of
+    `base`'s residual once its design is projected out."""
+    basis = orthonormal(design(base))
+    quick = []
+    for k in kinds:
+        e = placements(problem, k)[0]
+        nl = problem.scan(terms, e, base) if (e.nonlinear or e.shift) else {}
+        quick.append(-np.inf if nl is None else projection_gain(
+            trial_column(problem, e, nl, base), basis, base.residual))
+    return [kinds[i] for i in np.argsort(quick)[::-1][:LATER_ROUND_FITS]]
+
+
 def candidate(problem: AxisProblem, x: Trial, runner_up: RunnerUp | None = None) -> Candidate:
     ok, reason = accept(x.evidence)
     return Candidate(x.kind, problem.params(x.fit, len(x.fit.terms) - 1), x.evidence,
@@ -295,21 +309,12 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
     work_terms, active, work = list(terms), flow, current
     first_round = True
     while pool:
-        if not first_round and len(pool) > LATER_ROUND_FITS:
-            # after the first round only the most promising candidates are fitted in full
-            basis = orthonormal(design(work))
-            quick = []
-            for k in pool:
-                if not set(KINDS[k].requires) <= {e.id for e, _ in work_terms}:
-                    quick.append(-np.inf)
-                    continue
-                e = placements(active, k)[0]
-                nl = active.scan(work_terms, e, work) if (e.nonlinear or e.shift) else {}
-                quick.append(-np.inf if nl is None else projection_gain(
-                    trial_column(active, e, nl, work), basis, work.residual))
-            pool = [pool[i] for i in np.argsort(quick)[::-1][:LATER_ROUND_FITS]]
         present = {e.id for e, _ in work_terms}
         ready = [k for k in pool if set(KINDS[k].requires) <= present]
+        if not first_round and len(ready) > LATER_ROUND_FITS:
+            # after the first round only the most promising candidates are fitted in full (the
+            # others stay in the pool for the next round)
+            ready = promising(active, work_terms, work, ready)
         trials = [x for x in (placed_trial(active, work_terms, k, work, True) for k in ready)
                   if x]
         if not trials:
@@ -318,10 +323,6 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
         if first_round:
             first = {x.kind: candidate(active, x) for x in trials}
             first_round = False
-            # what explained nothing at all alone is not tried again
-            pool = [k for k in pool if k not in {x.kind for x in trials
-                                                 if x.evidence["heldout_gain"] < 0.1 * MIN_GAIN
-                                                 and x.evidence["z"] < 2.0}]
         if not any(x.accepted for x in trials):
             break
         basis = orthonormal(design(work))
