@@ -3,7 +3,7 @@
 The motor-shaft power is τ_m ω_m = c τ_l ω_l + u α_l ω_l with u = i_t² (J_m + J_t) (eq. 6 times
 ω_m = i_t ω_l). The regenerated energy R(s) = Σ_i w_i max(0, −p_i − s q_i) is convex and
 piecewise linear in s, with a corner at s = −p_i/q_i per sample: sorted once per axis, it is
-evaluated for any s by bisection.
+evaluated for any s ≥ 0 by bisection.
 """
 
 from __future__ import annotations
@@ -15,7 +15,8 @@ import numpy as np
 
 @dataclass(frozen=True)
 class RegenCurve:
-    """R(s) = a[k] + b[k] s between the corners k-1 and k (ascending)."""
+    """R(s) = a[k] + b[k] s between the corners k-1 and k (ascending), for s ≥ 0: the pieces
+    left of 0 are dropped (E5 evaluates R at u/c ≥ 0; most corners of a long cycle lie there)."""
 
     a: np.ndarray
     b: np.ndarray
@@ -34,16 +35,35 @@ def regen_curve(p: np.ndarray, q: np.ndarray, w: np.ndarray) -> RegenCurve:
     it, one with q = 0 always (if p < 0) or never. Left of every corner the q > 0 samples are all
     active; each corner crossed switches one sample off (q > 0) or on (q < 0).
     """
-    zero = q == 0
-    constant = float(np.sum(w[zero] * np.maximum(0.0, -p[zero])))
-    moving = ~zero
-    corners = -p[moving] / q[moving]
-    wp, wq = (w * p)[moving], (w * q)[moving]
+    return regen_curves(p, q, w, (None,))[0]
+
+
+def regen_curves(p: np.ndarray, q: np.ndarray, w: np.ndarray,
+                 parts: tuple[np.ndarray | None, ...]) -> tuple[RegenCurve, ...]:
+    """`regen_curve` of the samples each boolean mask of `parts` selects (None: all of them),
+    from one stable sort of all the corners: restricted to a subset, it is the subset's own
+    stable sort, so each curve is the subset's alone, bit for bit (a long cycle sorts once,
+    not once per power-flow part)."""
+    moving = q != 0
+    index = np.flatnonzero(moving)
+    corners = -p[index] / q[index]
     order = np.argsort(corners, kind="stable")
-    corners, wp, wq = corners[order], wp[order], wq[order]
-    up = wq > 0
-    # crossing a corner from the left: an up sample leaves (−), a down sample joins (+)
-    sign = np.where(up, -1.0, 1.0)
-    a = np.concatenate(([-np.sum(wp[up])], -np.sum(wp[up]) - np.cumsum(sign * wp))) + constant
-    b = np.concatenate(([-np.sum(wq[up])], -np.sum(wq[up]) - np.cumsum(sign * wq)))
-    return RegenCurve(a, b, corners)
+    index, corners = index[order], corners[order]
+    del order
+    curves = []
+    for part in parts:
+        if part is None:
+            chosen, at, zero = index, corners, ~moving
+        else:
+            keep = part[index]
+            chosen, at, zero = index[keep], corners[keep], part & ~moving
+        constant = float(np.sum(w[zero] * np.maximum(0.0, -p[zero])))
+        wp, wq = w[chosen] * p[chosen], w[chosen] * q[chosen]
+        up = wq > 0
+        # crossing a corner from the left: an up sample leaves (−), a down sample joins (+)
+        sign = np.where(up, -1.0, 1.0)
+        a = np.concatenate(([-np.sum(wp[up])], -np.sum(wp[up]) - np.cumsum(sign * wp))) + constant
+        b = np.concatenate(([-np.sum(wq[up])], -np.sum(wq[up]) - np.cumsum(sign * wq)))
+        start = int(np.searchsorted(at, 0.0, side="left"))  # the pieces for s >= 0 only
+        curves.append(RegenCurve(a[start:].copy(), b[start:].copy(), at[start:].copy()))
+    return tuple(curves)

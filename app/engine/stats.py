@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from app.engine.envelope import Envelope, envelope
-from app.engine.power import RegenCurve, regen_curve
+from app.engine.power import RegenCurve, regen_curves
 from app.model.cycle import AxisCycle
 
 #: |ω_l| below this fraction of its peak counts as standstill (E9 holding torque).
@@ -53,18 +53,37 @@ class CycleStats:
     j_equivalent: float         # load inertia fitted from the dynamic torque (E9, information only)
 
 
-def _part(axis: AxisCycle, w: np.ndarray, mask: np.ndarray, period: float) -> PowerPart:
-    tau, alpha, omega, w = axis.tau[mask], axis.alpha[mask], axis.omega[mask], w[mask]
+def _part(tau: np.ndarray, alpha: np.ndarray, omega: np.ndarray, w: np.ndarray, period: float,
+          regen: RegenCurve, power: tuple[np.ndarray, np.ndarray] | None = None) -> PowerPart:
+    """The sums of the samples given; `power` is (τ_l ω_l, α_l ω_l) of them when the caller has
+    it. The power products are made and dropped before the torque hull is built (an hour of
+    samples is 29 MB a column)."""
+    p, q = power if power is not None else (tau * omega, alpha * omega)
+    power_hull = envelope(p, q)
+    del p, q, power
     return PowerPart(
         tau_sq=float(np.sum(w * tau ** 2) / period),
         tau_alpha=float(np.sum(w * tau * alpha) / period),
-        tau_peak=float(np.max(np.abs(tau))) if mask.any() else 0.0,
+        tau_peak=float(np.max(np.abs(tau))) if tau.size else 0.0,
         hull=envelope(tau, alpha),
         tau_omega=float(np.sum(w * tau * omega) / period),
         alpha_omega=float(np.sum(w * alpha * omega) / period),
-        power_hull=envelope(tau * omega, alpha * omega),
-        regen=regen_curve(tau * omega, alpha * omega, w),
+        power_hull=power_hull,
+        regen=regen,
     )
+
+
+def _parts(axis: AxisCycle, w: np.ndarray, forward: np.ndarray, period: float
+           ) -> tuple[PowerPart, PowerPart, PowerPart]:
+    """Every sample, the forward ones, the reverse ones (E2); the regeneration curves of the
+    three from one sort (`regen_curves`)."""
+    columns = (axis.tau, axis.alpha, axis.omega, w)
+    power = (axis.tau * axis.omega, axis.alpha * axis.omega)
+    regens = regen_curves(*power, w, (None, forward, ~forward))
+    whole = _part(*columns, period, regens[0], power)
+    del power
+    return (whole, *(_part(*(c[mask] for c in columns), period, regen)
+                     for mask, regen in ((forward, regens[1]), (~forward, regens[2]))))
 
 
 def cycle_stats(axis: AxisCycle, weights: np.ndarray, period: float) -> CycleStats:
@@ -79,6 +98,7 @@ def cycle_stats(axis: AxisCycle, weights: np.ndarray, period: float) -> CycleSta
         holding = max(holding, float(np.max(np.abs(axis.tau_static))))
     dynamic = tau - static if axis.tau_static is not None else tau
     aa = float(np.sum(w * alpha ** 2))
+    whole, ahead, back = _parts(axis, w, forward, period)
     return CycleStats(
         axis=axis.name,
         period=period,
@@ -89,10 +109,10 @@ def cycle_stats(axis: AxisCycle, weights: np.ndarray, period: float) -> CycleSta
         alpha_l_rms=float(np.sqrt(aa / period)),
         l_bar=float(np.sum(w * alpha * tau) / period),
         omega_l_mean_abs=float(np.sum(w * np.abs(omega)) / period),
-        hull=envelope(tau, alpha),
-        whole=_part(axis, w, np.ones_like(forward), period),
-        forward=_part(axis, w, forward, period),
-        reverse=_part(axis, w, ~forward, period),
+        hull=whole.hull,
+        whole=whole,
+        forward=ahead,
+        reverse=back,
         holding_torque=holding,
         j_equivalent=float(np.sum(w * dynamic * alpha) / aa) if aa > 0 else 0.0,
     )

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from app.engine.envelope import envelope
-from app.engine.power import regen_curve
+from app.engine.power import regen_curve, regen_curves
 
 
 @pytest.mark.parametrize("seed", range(20))
@@ -17,9 +17,24 @@ def test_regen_curve_is_the_sum_of_its_samples(seed):
     w = rng.uniform(0, 1, n)
     curve = regen_curve(p, q, w)
     moving = q != 0
-    s = np.concatenate((rng.normal(size=80) * 5, -p[moving] / q[moving]))  # corners included
+    corners = -p[moving] / q[moving]
+    s = np.concatenate((np.abs(rng.normal(size=80)) * 5, [0.0], corners[corners >= 0]))  # s >= 0
     brute = np.array([np.sum(w * np.maximum(0.0, -p - si * q)) for si in s])
     np.testing.assert_allclose(curve(s), brute, rtol=1e-9, atol=1e-10)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_curves_of_parts_from_one_sort_are_each_parts_own(seed):
+    rng = np.random.default_rng(50 + seed)
+    n = int(rng.integers(1, 300))
+    p, q = np.round(rng.normal(size=n), 1), np.round(rng.normal(size=n), 1)  # tied corners
+    q[rng.random(n) < 0.2] = 0.0
+    w = rng.uniform(0, 1, n)
+    forward = rng.random(n) < 0.6
+    for mask, curve in zip((None, forward, ~forward), regen_curves(p, q, w, (None, forward, ~forward))):
+        alone = regen_curve(*(x if mask is None else x[mask] for x in (p, q, w)))
+        for mine, theirs in ((curve.a, alone.a), (curve.b, alone.b), (curve.corners, alone.corners)):
+            assert mine.tobytes() == theirs.tobytes()
 
 
 @pytest.mark.parametrize("seed", range(20))
