@@ -8,7 +8,7 @@ from rich.markup import escape
 from rich.table import Table
 from rich.text import Text
 
-from app.engine.export import pair_order, pds_order
+from app.engine.export import pair_count, pair_order, pds_order
 from app.engine.study import AxisSizing, Sizing, first_rejection, ratios_inside
 from app.model.errors import printable
 from app.wording import figure, plural
@@ -104,9 +104,8 @@ def _pair_table(sizing: Sizing, a: AxisSizing, ideal: bool, feasible_only: bool,
         tab.add_column(col, justify="left" if col in ("PDS", "gear", "verdict") else "right",
                        overflow="fold" if col in ("PDS", "gear", "verdict") else "ellipsis",
                        no_wrap=col not in ("PDS", "gear", "verdict"))
-    ps, ts = pair_order(table, feasible_only, sort)
-    shown = len(ps) if limit <= 0 else min(limit, len(ps))
-    for p, t in zip(ps[:shown].tolist(), ts[:shown].tolist()):
+    ps, ts = pair_order(table, feasible_only, sort, limit)
+    for p, t in zip(ps.tolist(), ts.tolist()):
         gear = min((table.m_t2max[p, t], table.m_t2n[p, t], table.m_n1max[p, t], table.m_n1n[p, t]),
                    key=lambda v: v if np.isfinite(v) else np.inf)
         if table.feasible[p, t]:
@@ -119,8 +118,9 @@ def _pair_table(sizing: Sizing, a: AxisSizing, ideal: bool, feasible_only: bool,
                     f"{table.ratio[t]:g}", f"{table.k_m[p, t]:.2f}", margin_text(table.m_v[p, t]),
                     margin_text(table.m_tau_rated[p, t]), margin_text(table.m_tau_peak[p, t]),
                     margin_text(table.m_tau_ube[p, t]), margin_text(gear), verdict)
-    if shown < len(ps):
-        tab.caption = f"{plural(len(ps) - shown, 'more pair')}: --limit 0 shows all"
+    total = pair_count(table, feasible_only)
+    if len(ps) < total:
+        tab.caption = f"{plural(total - len(ps), 'more pair')}: --limit 0 shows all"
     return tab
 
 

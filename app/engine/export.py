@@ -62,17 +62,51 @@ def pair_document(table: PairTable, p: int, t: int) -> dict[str, Any]:
 SORTS = ("margin", "size", "pds", "ratio", "rms", "peak", "speed")
 
 
-def pair_order(table: PairTable, feasible_only: bool = False,
-               sort: str = "margin") -> tuple[np.ndarray, np.ndarray]:
+def pair_order(table: PairTable, feasible_only: bool = False, sort: str = "margin",
+               limit: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """(p, t) of the pairs, feasible ones first, each group in the order `sort` names (SORTS);
-    ties keep the catalogue order (PDS, then transmission)."""
+    ties keep the catalogue order (PDS, then transmission). With `limit` > 0 only the first
+    `limit` of that order, found without sorting the rest (a table shows 20 of 600,000)."""
     p, t = np.nonzero(table.feasible if feasible_only else np.ones_like(table.feasible))
+    flat = _flat_index(table, p, t)
+
+    def pairs(values: np.ndarray) -> np.ndarray:
+        return values.reshape(-1).take(flat)
+
     ratio, size = table.ratio[t], table.tau_rated[p]
-    keys = {"margin": (-table.worst[p, t],), "size": (size, ratio), "pds": (p, ratio),
-            "ratio": (ratio, p), "rms": (-table.m_tau_rated[p, t],),
-            "peak": (-table.m_tau_peak[p, t],), "speed": (-table.m_v[p, t],)}[sort]
-    order = np.lexsort((*reversed(keys), ~table.feasible[p, t]))
+    keys = {"margin": lambda: (-pairs(table.worst),), "size": lambda: (size, ratio),
+            "pds": lambda: (p, ratio), "ratio": lambda: (ratio, p),
+            "rms": lambda: (-pairs(table.m_tau_rated),), "peak": lambda: (-pairs(table.m_tau_peak),),
+            "speed": lambda: (-pairs(table.m_v),)}[sort]()
+    later = ~pairs(table.feasible)
+    if 0 < limit < len(p):
+        pick = _leading(later, keys[0], limit)
+        p, t, later, keys = p[pick], t[pick], later[pick], tuple(k[pick] for k in keys)
+    order = np.lexsort((*reversed(keys), later))[:limit or None]
     return p[order], t[order]
+
+
+def pair_count(table: PairTable, feasible_only: bool = False) -> int:
+    """How many pairs `pair_order` lists without a limit."""
+    return int(table.feasible.sum()) if feasible_only else table.feasible.size
+
+
+def _leading(later: np.ndarray, key: np.ndarray, limit: int) -> np.ndarray:
+    """The indices, in their order within each group, of every pair that may be among the first
+    `limit` by (later, key) (False before True, NaN keys last, as `np.lexsort`): the first group whole if the limit
+    reaches past it, and of the group where it falls those whose key is at most the limit's
+    (every tie with it too). The others come after all of these whatever the later keys."""
+    first = np.flatnonzero(~later)
+    if len(first) >= limit:
+        return first[_at_most(key[first], limit)]
+    rest = np.flatnonzero(later)
+    return np.concatenate((first, rest[_at_most(key[rest], limit - len(first))]))
+
+
+def _at_most(key: np.ndarray, count: int) -> np.ndarray:
+    """Where `key` is at most its `count`-th smallest value (NaN counting as the largest)."""
+    kth = np.partition(key, count - 1)[count - 1]
+    return np.ones(len(key), dtype=bool) if np.isnan(kth) else key <= kth
 
 
 def limiting_codes(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -160,14 +194,13 @@ def sizing_document(sizing: Sizing, axes: list[AxisSizing] | None = None, ideal:
 
 def _axis_document(a: AxisSizing, table: PairTable, feasible_only: bool, sort: str,
                    limit: int) -> dict[str, Any]:
-    ps, ts = pair_order(table, feasible_only, sort)
-    shown = slice(None) if limit <= 0 else slice(limit)
+    ps, ts = pair_order(table, feasible_only, sort, limit)
     return {
         "name": a.name,
         "stats": {k: _f(getattr(a.stats, k)) for k in STAT_KEYS},
         "optima": {k: _f(v) for k, v in a.optima.__dict__.items()},
         "pds_total": len(table.pds_ids),
         "pds": [pds_document(a, int(p)) for p in pds_order(table, limit)],
-        "pairs_total": len(ps),
-        "pairs": [pair_document(table, int(p), int(t)) for p, t in zip(ps[shown], ts[shown])],
+        "pairs_total": pair_count(table, feasible_only),
+        "pairs": [pair_document(table, int(p), int(t)) for p, t in zip(ps, ts)],
     }

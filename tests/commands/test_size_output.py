@@ -5,13 +5,15 @@ import csv
 import io
 import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from app import PROJECT_ROOT
 from app.cli import main
-from app.engine.export import SORTS, STREAM_KEYS, limiting_keys, pair_document, pair_order, pds_order
+from app.engine.export import (SORTS, STREAM_KEYS, limiting_keys, pair_count, pair_document,
+                               pair_order, pds_order)
 from app.engine.study import size_study
 from app.model.catalog import load_catalog
 from app.model.cycle import load_cycle
@@ -47,6 +49,23 @@ def test_pair_order_is_the_documented_sort(sizing, sort, ideal, feasible_only):
         table = a.table(ideal)
         ps, ts = pair_order(table, feasible_only, sort)
         assert list(zip(ps.tolist(), ts.tolist())) == python_order(table, sort, feasible_only)
+
+
+@pytest.mark.parametrize("sort", SORTS)
+def test_the_first_pairs_are_the_head_of_the_whole_order(sizing, sort):
+    table = sizing.axes[0].real
+    worst = table.worst.copy()
+    worst[::3, 1] = np.nan           # margins that do not apply, and ties in every key
+    worst[1::4] = np.round(worst[1::4], 1)
+    tied = replace(table, worst=worst, m_v=np.round(table.m_v, 1))
+    for t in (table, tied):
+        for feasible_only in (False, True):
+            whole = pair_order(t, feasible_only, sort)
+            assert pair_count(t, feasible_only) == len(whole[0])
+            for limit in (1, 2, 5, 17, int(t.feasible.sum()), int(t.feasible.sum()) + 3,
+                          len(whole[0]) - 1, len(whole[0]), len(whole[0]) + 5):
+                head = pair_order(t, feasible_only, sort, limit)
+                assert all(np.array_equal(h, w[:max(limit, 0)]) for h, w in zip(head, whole))
 
 
 def test_limiting_keys_are_each_pairs_limiting_margin(sizing):
