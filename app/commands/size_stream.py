@@ -5,6 +5,8 @@ round-trip floats, as fast as the engine makes the pairs)."""
 from __future__ import annotations
 
 import io
+import os
+from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 from typing import BinaryIO
 
@@ -16,6 +18,8 @@ from app.engine.study import AxisSizing
 #: Pairs formatted at a time: large enough for polars to run at full speed, small enough that
 #: a chunk's columns stay a few tens of MB.
 CHUNK = 20_000
+#: Threads formatting chunks at once: the machine's cores (polars formats a chunk on one).
+WORKERS = max(2, min(4, os.cpu_count() or 2))
 
 
 def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_only: bool,
@@ -23,21 +27,22 @@ def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_onl
     """Every pair of `axes`, axis by axis in `sort` order, as JSON Lines (`fmt` "jsonl") or CSV
     with one header row ("csv"); a value that does not apply is null (JSON) or empty (CSV).
 
-    A worker thread formats and writes each chunk while the next one's columns are gathered
-    (polars formats without holding the GIL); chunks are written in order, one at a time."""
+    `WORKERS` threads format chunks while the next ones' columns are gathered (polars formats
+    one chunk on one core, without holding the GIL); the chunks are written in order, with at
+    most `WORKERS` of them formatted ahead."""
     import polars as pl
 
-    def write(frame, header: bool) -> None:
+    def formatted(frame, header: bool) -> io.BytesIO:
         buffer = io.BytesIO()
         if fmt == "csv":
             frame.write_csv(buffer, include_header=header)
         else:
             frame.write_ndjson(buffer)
-        out.write(buffer.getbuffer())
+        return buffer
 
     header = fmt == "csv"
-    with ThreadPoolExecutor(max_workers=1) as worker:
-        pending = None
+    with ThreadPoolExecutor(max_workers=WORKERS) as workers:
+        ahead: deque = deque()
         for a in axes:
             table = a.table(ideal)
             ps, ts = pair_order(table, feasible_only, sort)
@@ -45,12 +50,12 @@ def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_onl
                 cols = pair_columns(table, ps[start:start + CHUNK], ts[start:start + CHUNK])
                 frame = pl.DataFrame({k: _column(pl, cols[k]) for k in STREAM_KEYS},
                                      nan_to_null=True)
-                if pending is not None:
-                    pending.result()  # the previous chunk is out (or its error is raised here)
-                pending = worker.submit(write, frame, header)
+                if len(ahead) == WORKERS:
+                    out.write(ahead.popleft().result().getbuffer())
+                ahead.append(workers.submit(formatted, frame, header))
                 header = False
-        if pending is not None:
-            pending.result()
+        while ahead:
+            out.write(ahead.popleft().result().getbuffer())
     if header:  # nothing to write but the header: still a valid, empty CSV
         out.write((",".join(STREAM_KEYS) + "\n").encode())
     out.flush()
