@@ -233,7 +233,9 @@ def ratio_spans(axis: AxisSizing, exact: bool = False,
     slice [start, end) of them inside its ideal-ratio interval (§6); empty for an empty one."""
     lo = (axis.pds.ratio_min_exact if exact else axis.pds.ratio_min)[pds]
     hi = (axis.pds.ratio_max_exact if exact else axis.pds.ratio_max)[pds]
-    ratios = np.unique((axis.ideal if axis.real is None else axis.real).ratio)
+    ratios = np.sort((axis.ideal if axis.real is None else axis.real).ratio)
+    ratios = ratios[np.concatenate(([True], ratios[1:] != ratios[:-1]))]  # np.unique, without
+    # the import of numpy.ma it makes (30 ms of `kaplane size`)
     start = np.searchsorted(ratios, np.where(np.isnan(lo), np.inf, lo), "left")
     end = np.searchsorted(ratios, np.where(np.isnan(hi), -np.inf, hi), "right")
     return ratios, start, np.maximum(end, start)
