@@ -140,7 +140,8 @@ KEYS = (("question_mark", "help", "escape"), ("m", "efficiency mode", None),
         ("i", "ideal transmissions", None), ("i", "real transmissions", None),
         ("2", "axis 2", None), ("1", "axis 1", None), ("p", "layout", None),
         ("s", "sort", None), ("slash", "search line", "escape"), ("d", "detail", "escape"),
-        ("ctrl+p", "command palette", "escape"))
+        ("ctrl+p", "command palette", "escape"), ("j", "cursor down", None),
+        ("k", "cursor up", None))
 
 
 async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, float]:
@@ -180,14 +181,17 @@ def main() -> None:
     parser.add_argument("--cycle", default=str(DEFAULT_CYCLE))
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--keys-only", action="store_true", help="time the keys only")
+    parser.add_argument("--paper-only", action="store_true",
+                        help="the paper catalogue only (not the 2,000 entries)")
     args = parser.parse_args()
     cycle = Path(args.cycle)
     if not cycle.exists():
         sys.exit(f"no cycle at {cycle}: generate it (kaplane cycle ...) or pass --cycle PATH")
 
     big = big_catalog(Path(tempfile.mkdtemp()) / "big.yaml")
-    for label, catalog, target in (("paper catalogue", DEFAULT_CATALOG, 100),
-                                   ("2,000 entries", big, 300)):
+    catalogs = (("paper catalogue", DEFAULT_CATALOG, 100), ("2,000 entries", big, 300))
+    catalogs = catalogs[:1] if args.paper_only else catalogs
+    for label, catalog, target in catalogs:
         medians, floor = asyncio.run(key_times(cycle, catalog, args.runs))
         print(f"keys, {label} (target {target} ms; floor: unbound key + repaint "
               f"{floor * 1e3:.0f} ms):")
@@ -204,8 +208,7 @@ def main() -> None:
           f"wall (target 1500 ms); bare Textual floor {floor * 1e3:.0f} ms / {floor_wall * 1e3:.0f} ms;"
           f" ratio {ours / floor:.2f}")
 
-    for label, catalog, target in (("paper catalogue", DEFAULT_CATALOG, 100),
-                                   ("2,000 entries", big, 300)):
+    for label, catalog, target in catalogs:
         fast, brute = asyncio.run(edit_times(cycle, catalog, args.runs))
         print(f"edit → repainted sheet and plot, {label}: {fast * 1e3:.0f} ms (target {target} ms);"
               f" brute reload {brute * 1e3:.0f} ms; ratio {brute / fast:.1f}×")

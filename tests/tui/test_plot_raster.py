@@ -139,3 +139,30 @@ def test_panels_side_by_side_keep_their_axes_level():
         (_, _, a), (_, _, b) = view.draw(80, height)
         assert a.plot_box[2] == b.plot_box[2]
         assert ("(L: legend)" in "\n".join(a.lines())) == (height == 14)
+
+
+def test_region_fill_is_the_even_odd_rule_dot_by_dot():
+    # against a ray cast per texture dot (the fill works row by row over the crossings)
+    rng = np.random.default_rng(7)
+    for trial in range(12):
+        n = int(rng.integers(3, 40))
+        angle = np.sort(rng.uniform(0, 2 * np.pi, n))
+        radius = rng.uniform(5, 30, n)
+        px, py = 40 + radius * np.cos(angle), 30 + radius * np.sin(angle)
+        if trial % 3 == 0:  # self-crossing and partly off the canvas
+            px, py = rng.uniform(-10, 90, n), rng.uniform(-10, 70, n)
+        c = BrailleCanvas(40, 15)
+        c.fill_polygon(px, py, 0)
+        expected = BrailleCanvas(40, 15)
+        for gy in range(0, 60, 2):
+            for gx in range(80):
+                if (gx + gy) % 4:
+                    continue
+                x, y, inside = gx + 0.5, gy + 0.5, False
+                for k in range(n):
+                    xa, ya, xb, yb = px[k], py[k], px[(k + 1) % n], py[(k + 1) % n]
+                    if (ya > y) != (yb > y) and x < xa + (y - ya) * (xb - xa) / (yb - ya):
+                        inside = not inside
+                if inside:
+                    expected.set_pixels(np.array([gx]), np.array([gy]), 0)
+        assert np.array_equal(c.bits, expected.bits), trial

@@ -6,6 +6,8 @@ cells a series or marker lit (VisiData's idea: the canvas knows what drew each d
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 #: Bit of each dot of a braille cell, indexed [row 0..3][column 0..1] (Unicode U+2800 block).
@@ -14,6 +16,21 @@ BRAILLE_BASE = 0x2800
 
 #: On/off pixel pattern along a line's arc length, per line style (meaning without colour).
 DASH_PATTERNS = {"solid": (1, 0), "dashed": (4, 4), "dotted": (1, 3), "short-dashed": (2, 2)}
+
+
+@lru_cache(maxsize=16)
+def texture_centres(pw: int, ph: int, density: int
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[int]]:
+    """Pixel centres (x, y) of the region texture on a `pw` × `ph` canvas (one dot in `density`
+    along every other pixel row) row by row, the y of each row and where each row's dots start
+    (and the last ends); computed once per canvas size, read-only, shared by every fill."""
+    gx, gy = np.meshgrid(np.arange(pw), np.arange(ph))
+    texture = ((gx + gy) % density == 0) & (gy % 2 == 0)
+    cx, cy = gx[texture] + 0.5, gy[texture] + 0.5
+    rows, first = np.unique(cy, return_index=True)
+    for a in (cx, cy, rows):
+        a.flags.writeable = False
+    return cx, cy, rows, [*first.tolist(), int(cx.size)]
 
 
 class BrailleCanvas:
@@ -83,20 +100,19 @@ class BrailleCanvas:
         px, py = px[good], py[good]
         if px.size < 3:
             return
-        pw, ph = self.pixel_size
-        gx, gy = np.meshgrid(np.arange(pw), np.arange(ph))
-        texture = ((gx + gy) % density == 0) & (gy % 2 == 0)
-        cx, cy = gx[texture] + 0.5, gy[texture] + 0.5
+        cx, cy, rows, starts = texture_centres(*self.pixel_size, density)
+        # per texture row, where each edge crosses it; a dot is inside when an odd number of
+        # crossings lie to its right (row by row: edges × rows, not edges × dots)
+        y = rows[:, None]
+        xa, ya, xb, yb = px, py, np.roll(px, -1), np.roll(py, -1)
+        crosses = (ya > y) != (yb > y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x_at = xa + (y - ya) * (xb - xa) / (yb - ya)
         inside = np.zeros(cx.shape, dtype=bool)
-        xa, ya = px, py
-        xb, yb = np.roll(px, -1), np.roll(py, -1)
-        for x_a, y_a, x_b, y_b in zip(xa, ya, xb, yb):
-            crosses = (y_a > cy) != (y_b > cy)
-            if not crosses.any():
-                continue
-            with np.errstate(divide="ignore", invalid="ignore"):
-                x_at = x_a + (cy - y_a) * (x_b - x_a) / (y_b - y_a)
-            inside ^= crosses & (cx < x_at)
+        for r in np.flatnonzero(crosses.any(axis=1)).tolist():
+            xs = np.sort(x_at[r][crosses[r]])
+            a, b = starts[r], starts[r + 1]
+            inside[a:b] = (xs.size - np.searchsorted(xs, cx[a:b], side="right")) % 2 == 1
         self.set_pixels(cx[inside] - 0.5, cy[inside] - 0.5, layer)
 
     def chars(self) -> np.ndarray:

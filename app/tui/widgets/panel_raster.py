@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
@@ -198,6 +199,7 @@ def _to_pixels(r: PanelRaster | tuple[View, str, str, int, int], x: np.ndarray,
     return px, py
 
 
+@lru_cache(maxsize=64)
 def series_sample(style: str, width: int = 4) -> str:
     """The legend swatch of a line: the same braille pattern the plot draws."""
     c = BrailleCanvas(width, 1)
@@ -205,6 +207,7 @@ def series_sample(style: str, width: int = 4) -> str:
     return "".join(c.chars()[0])
 
 
+@lru_cache(maxsize=8)
 def polygon_sample(width: int = 2, mono: bool = False) -> str:
     """The legend swatch of a shaded region: the plot's own dot texture (its glyph without
     colour)."""

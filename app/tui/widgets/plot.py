@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import replace
 from functools import lru_cache
 
+import numpy as np
 from rich.segment import Segment
 from rich.style import Style
 from textual.binding import Binding
@@ -43,18 +44,17 @@ def rgb_style(name: str | None, emphasis: bool = False) -> Style:
 
 
 def raster_segments(raster: PanelRaster, base: Style) -> list[list[Segment]]:
-    """Each row of a drawn panel as segments over the widget's `base` style, with runs of equal
-    style merged."""
+    """Each row of a drawn panel as segments over the widget's `base` style, one per run of
+    cells of equal colour and emphasis (the runs found with numpy, not cell by cell)."""
+    chars, colors, emph = raster.chars, raster.colors, raster.emphasis
+    width = chars.shape[1]
+    change = (colors[:, 1:] != colors[:, :-1]) | (emph[:, 1:] != emph[:, :-1])
     out = []
-    for row in range(raster.chars.shape[0]):
-        chars, colors, emph = raster.chars[row], raster.colors[row], raster.emphasis[row]
-        segments, start = [], 0
-        for col in range(1, len(chars) + 1):
-            if col == len(chars) or colors[col] != colors[start] or emph[col] != emph[start]:
-                style = base + rgb_style(colors[start], bool(emph[start]))
-                segments.append(Segment("".join(chars[start:col]), style))
-                start = col
-        out.append(segments)
+    for row in range(chars.shape[0]):
+        cuts = [0, *(np.flatnonzero(change[row]) + 1).tolist(), width]
+        line, tint, bold = chars[row], colors[row], emph[row]
+        out.append([Segment("".join(line[a:b]), base + rgb_style(tint[a], bool(bold[a])))
+                    for a, b in zip(cuts, cuts[1:])])
     return out
 
 
