@@ -90,7 +90,8 @@ class Verdict:
     sides: Mapping[str, str]
     residual: float
     ladder_rms: tuple[float, ...] = ()
-    #: Whether each ambiguous group is an exact equivalence on this trace (no data can decide).
+    #: Whether each ambiguous group is an equivalence on this trace: exact (no data can decide)
+    #: or by the acceptance standard (no member explains MIN_GAIN σ² beyond another).
     exact: tuple[bool, ...] = ()
 
 
@@ -105,7 +106,8 @@ def verdict(result: Any) -> Verdict:
     groups = tuple(frozenset(a.effects) for a in result.ambiguous)
     return Verdict(frozenset(result.selected), groups,
                    bool(result.unexplained), dict(getattr(result, "sides", {}) or {}), final,
-                   ladder, tuple(bool(getattr(a, "exact", False)) for a in result.ambiguous))
+                   ladder, tuple(bool(getattr(a, "equivalent", getattr(a, "exact", False)))
+                                 for a in result.ambiguous))
 
 
 #: The parameter compared with the truth, per reported effect id.
@@ -334,8 +336,9 @@ def categorise(truth: Sequence[tuple[str | None, str]], v: Verdict) -> str:
     """exact / ambiguous-ok / superset / subset / wrong / ambiguous, or clean / false-alarm on a
     control. A kt truth (≡ efficiency + rotor inertia) is `ambiguous-ok` when kt is in an
     ambiguous group and the rest is exactly right; so is any truth the diagnosis puts in a group
-    it reports as exactly equivalent on this trace (an inertia error on a cycle whose whole load
-    is inertial is a kt error too), when the rest is exactly right."""
+    it reports as equivalent on this trace, exactly or by the acceptance standard (an inertia
+    error on a cycle whose whole load is inertial is a kt error too, up to less than MIN_GAIN
+    σ²), when the rest is exactly right."""
     if not truth:
         return "false-alarm" if (v.selected or v.ambiguous or v.unexplained) else "clean"
     want = {eid for eid, _ in truth if eid is not None}

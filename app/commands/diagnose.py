@@ -186,7 +186,8 @@ def diagnosis_document(d, measured: str, margins=None) -> dict:
             "selected": list(r.selected),
             "sides": r.sides,
             "ambiguous": [{"effects": list(g.effects), "evidence": g.evidence, "exact": g.exact,
-                           "kept": g.kept, "separating_motion": g.separating_motion}
+                           "equivalent": g.equivalent, "kept": g.kept,
+                           "separating_motion": g.separating_motion}
                           for g in r.ambiguous],
             "unexplained": r.unexplained,
             "where": r.where,

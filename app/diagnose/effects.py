@@ -17,7 +17,7 @@ texts, sides and parameters, register it.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar, Mapping
+from typing import ClassVar, Mapping, Sequence
 
 import numpy as np
 
@@ -102,6 +102,12 @@ class Effect:
     def defaults(self, source: CycleSignals) -> dict[str, float]:
         """Values of nonlinear parameters a user may leave out (the synthesiser's)."""
         return {}
+
+    def inherit(self, nl: Mapping[str, float], terms: Sequence[tuple["Effect", Mapping]],
+                source: CycleSignals) -> dict[str, float]:
+        """Its nonlinear values with those it takes from another term of the model (none by
+        default)."""
+        return dict(nl)
 
     def placed(self, side: str) -> "Effect":
         """The same effect acting on `side`."""
@@ -287,6 +293,9 @@ class Stribeck(Sided):
     nonlinear = ("omega_s",)
     requires = ("coulomb",)
     main = "F_s"
+    #: Taken from the Coulomb term (`inherit`): one friction curve through one reversal.
+    inherited = ("omega_e", "shape")
+    discrete = inherited
 
     #: Stribeck speeds searched, as fractions of the peak speed: strictly inside the speeds the
     #: trace visits, so that it cannot stand in for Coulomb friction.
@@ -297,7 +306,11 @@ class Stribeck(Sided):
         return (ParamSpec("F_s", "N*m", f"extra friction at zero speed, at the {self.shaft()}",
                           "0 … τ_max of the PDS"),
                 ParamSpec("omega_s", "rad/s", f"Stribeck speed at the {self.shaft()}",
-                          "2 … 60 % of the peak speed"), self.derived_spec("N*m"))
+                          "2 … 60 % of the peak speed"), self.derived_spec("N*m"),
+                ParamSpec("omega_e", "rad/s", "the Coulomb term's smoothing speed, at this shaft",
+                          "the Coulomb term's", derived=True),
+                ParamSpec("shape", "1", "the Coulomb term's reversal shape", "the Coulomb term's",
+                          derived=True))
 
     def nl_grid(self, sig, residual):
         lo, hi = self.nl_bounds(sig)["omega_s"]
@@ -307,10 +320,25 @@ class Stribeck(Sided):
         ref = self.speed_ref(sig.source)
         return {"omega_s": (self.span[0] * ref, self.span[1] * ref)}
 
+    def inherit(self, nl, terms, source):
+        """The Coulomb term's reversal (its smoothing speed referred to this shaft, and its
+        shape): the breakaway excess rides on the same pre-sliding transition as the level."""
+        for other, onl in terms:
+            if other.id == "coulomb":
+                factor = self.speed_ref(source) / other.speed_ref(source)
+                return dict(nl, omega_e=float(onl["omega_e"]) * factor,
+                            shape=float(onl.get("shape", 0.0)))
+        return dict(nl)
+
     def shape(self, sig, nl):
         w = self.speed(sig)
-        eps = SIGN_SMOOTHING * self.speed_ref(sig.source)
-        return (np.tanh(w / eps) * np.exp(-(w / nl["omega_s"]) ** 2))[:, None]
+        eps = nl.get("omega_e", SIGN_SMOOTHING * self.speed_ref(sig.source))
+        reversal = Coulomb.SHAPES[int(nl.get("shape", 0.0))]
+        return (reversal(w / eps) * np.exp(-(w / nl["omega_s"]) ** 2))[:, None]
+
+    def coefficients(self, sig, values):
+        nl, q = super().coefficients(sig, values)
+        return {**nl, **{n: float(values[n]) for n in self.inherited if n in values}}, q
 
     def bounds(self, sig):
         return np.array([0.0]), np.array([sig.source.tau_ref * self.scale(sig.source)])

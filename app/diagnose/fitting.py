@@ -129,8 +129,8 @@ class AxisProblem:
     def fit(self, terms: Sequence[Term], detail: bool = True) -> Fit:
         """Bounded least squares of the residual on the terms' regressors; with `detail`, also
         the held-out error per fold and a covariance robust to correlated residuals (nonlinear
-        parameters included)."""
-        terms = list(terms)
+        parameters included; values a term takes from another, `Effect.inherit`, follow it)."""
+        terms = self.tied(terms)
         d = next((nl["d"] for e, nl in terms if e.shift), 0.0)
         sig = self.signals(d)
         z = self.y - sig.tau_model
@@ -176,19 +176,26 @@ class AxisProblem:
         return Fit(terms, q, cov_full[:p, :p], slices, kept, lo, hi, residual,
                     inner(residual, residual), heldout, nl_sd, sig, d, corr)
 
+    def tied(self, terms: Sequence[Term]) -> list[Term]:
+        """The terms with the values each takes from the others (a Stribeck excess: the Coulomb
+        term's reversal)."""
+        return [(e, e.inherit(nl, terms, self.source)) for e, nl in terms]
+
     def _derivative(self, terms, q, slices, kept, ti, name, sig, x) -> np.ndarray:
-        """∂(prediction)/∂(nonlinear parameter), by central differences."""
+        """∂(prediction)/∂(nonlinear parameter), by central differences (the terms that take
+        the parameter from this one change with it)."""
         e, nl = terms[ti]
         value = nl[name]
         if e.shift:
             prediction = sig.tau_model + apply(x, q)
             return -np.gradient(prediction, self.t)
         h = 1e-3 * abs(value) if value else 1e-6
-        qi = q[slices[ti]]
         out = []
         for v in (value + h, value - h):
-            trial = dict(nl, **{name: v})
-            out.append(apply(e.columns(sig, trial)[:, kept[ti]], qi))
+            trial = self.tied(terms[:ti] + [(e, dict(nl, **{name: v}))] + terms[ti + 1:])
+            out.append(sum(apply(columns(f, sig, fnl)[:, kept[j]], q[slices[j]])
+                           for j, (f, fnl) in enumerate(trial)
+                           if j == ti or (not f.shift and fnl != terms[j][1])))
         return (out[0] - out[1]) / (2 * h)
 
     def refine(self, terms: list[Term], steps: int = 2, index: int = -1) -> list[Term]:
@@ -225,29 +232,34 @@ class AxisProblem:
         return terms
 
     def polish(self, terms: list[Term]) -> list[Term]:
-        """Every term's nonlinear parameters refitted with all the others in (a smoothing speed
-        or shape chosen before a later effect came in is chosen again with it, from its current
-        values and from a fresh scan on top of the others: a refinement alone moves a smoothing
-        speed by at most a factor of 4); a second pass when the first lowered the error by more
-        than the noise (a lag and a smoothing speed move each other)."""
+        """Every term's nonlinear parameters refitted with all the others in (`repolish`); a
+        second pass when the first lowered the error by more than the noise (a lag and a
+        smoothing speed move each other)."""
         sse = self.fit(terms, detail=False).sse
         for _ in range(POLISH_PASSES):
             for ti in range(len(terms)):
-                e, nl = terms[ti]
-                starts = e.alternatives(nl)
-                if e.nonlinear or e.shift:
-                    others = terms[:ti] + terms[ti + 1:]
-                    fresh = self.scan(others, e, self.fit(others))
-                    if fresh is not None:
-                        starts.append(fresh)
-                options = [self.refine(terms[:ti] + [(e, alt)] + terms[ti + 1:], index=ti)
-                           for alt in starts]
-                terms = min(options, key=lambda t: self.fit(t, detail=False).sse)
+                terms = self.repolish(terms, ti)
             new = self.fit(terms, detail=False).sse
             if sse - new < MIN_POLISH_GAIN * self.noise ** 2 * self.n:
                 break
             sse = new
         return terms
+
+    def repolish(self, terms: list[Term], ti: int) -> list[Term]:
+        """Term `ti`'s nonlinear parameters chosen again with the others in: a smoothing speed or
+        shape chosen before a later effect came in, from its current values (each discrete
+        choice) and from a fresh scan on top of the others (a refinement alone moves a
+        smoothing speed by at most a factor of 4)."""
+        e, nl = terms[ti]
+        starts = e.alternatives(nl)
+        if e.nonlinear or e.shift:
+            others = terms[:ti] + terms[ti + 1:]
+            fresh = self.scan(others, e, self.fit(others))
+            if fresh is not None:
+                starts.append(fresh)
+        options = [self.refine(terms[:ti] + [(e, alt)] + terms[ti + 1:], index=ti)
+                   for alt in starts]
+        return min(options, key=lambda t: self.fit(t, detail=False).sse)
 
     def contribution(self, fit: Fit, ti: int) -> np.ndarray:
         """The torque the fit's term `ti` adds (for `delay`: the change of the whole prediction)."""
@@ -287,7 +299,7 @@ class AxisProblem:
         """The nonlinear values of `e` that best explain `base`'s residual (None: none to try)."""
         if e.shift:
             return self._scan_delay(terms, base)
-        grid = e.nl_grid(base.sig, base.residual)
+        grid = [e.inherit(g, terms, self.source) for g in e.nl_grid(base.sig, base.residual)]
         if not grid:
             return None
         if len(grid) == 1:

@@ -92,6 +92,9 @@ class Ambiguity:
     evidence: str
     exact: bool
     kept: str
+    #: No member explains `MIN_GAIN` σ² beyond the kept one, nor it beyond them (exactly or by
+    #: the acceptance standard): this trace cannot prefer one, only another motion can.
+    equivalent: bool = False
 
 
 @dataclass(frozen=True)
@@ -173,13 +176,23 @@ def trial(problem: AxisProblem, terms: list[Term], e: Effect, base: Fit,
     nl = problem.scan(terms, e, base) if (e.nonlinear or e.shift) else {}
     if nl is None:
         return None
-    fit = problem.fit(terms + [(e, nl)])
+    options = [terms + [(e, nl)]]
+    for j, (other, onl) in enumerate(terms):
+        # what it rides on is chosen again with it, each discrete choice scanned anew (a
+        # Stribeck excess may only show once the Coulomb term's reversal has the right shape)
+        if other.id not in e.requires:
+            continue
+        for alt in other.alternatives(onl):
+            changed = terms[:j] + [(other, alt)] + terms[j + 1:]
+            again = problem.scan(changed, e, problem.fit(changed))
+            if again is not None:
+                options.append(problem.repolish(changed + [(e, again)], j))
+    fit = problem.fit(min(options, key=lambda t: problem.fit(t, detail=False).sse))
     ev = evaluate(problem, base, fit, problem.noise)
     if refine and accept(ev)[0] and problem.n > fitting.SCAN_SAMPLES:
-        nl = problem.refine(terms + [(e, nl)])[-1][1]
-        fit = problem.fit(terms + [(e, nl)])
+        fit = problem.fit(problem.refine(list(fit.terms)))
         ev = evaluate(problem, base, fit, problem.noise)
-    return Trial(e, nl, fit, ev)
+    return Trial(e, fit.terms[-1][1], fit, ev)
 
 
 def placed_trial(problem: AxisProblem, terms: list[Term], kind: str, base: Fit, refine: bool,
@@ -227,7 +240,9 @@ def confirmed(problem: AxisProblem, terms: list[Term], selected: list[Term],
         for e, nl in selected:
             rest = [t for t in terms if t[0].id != e.id]
             ev = evaluate(flow, flow.fit(rest), flow.fit(rest + [(e, nl)]), sigma)
-            if not accept(ev)[0]:
+            # the evidence is what is tested again: a parameter the others have pushed to the
+            # edge of its range (an efficiency at η = 1) does not take out what it explains
+            if not accept(dict(ev, at_bound=False))[0]:
                 failing.append((ev["heldout_gain"], e.id))
         if not failing:
             break
@@ -341,19 +356,28 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
         if same or close:
             group = [b, *same, *(i for i, _ in close if i not in same)]
             ids = tuple(trials[i].kind for i in group)
+            floor = MIN_GAIN * sigma ** 2 * active.n
+            # the best adds nothing worth naming beyond any rival that imitates it either
+            equivalent = all(beyond.gain_after(i, b) < floor for i, _ in close)
             if same:
                 evidence = (f"{' + '.join(trials[i].kind for i in same)} is the same model as "
                             f"{best.kind} on this trace")
+            elif equivalent:
+                evidence = (f"{', '.join(ids)} are the same model on this trace by the "
+                            "acceptance standard: none explains " f"{MIN_GAIN:g}σ² beyond "
+                            "another (" + "; ".join(f"{trials[i].kind}: {c.text()}"
+                                                   for i, c in close) + ")")
             else:
                 evidence = "; ".join(f"{trials[i].kind} is not worse by the acceptance standard "
                                      f"({c.text()})" for i, c in close)
             motions = "; or ".join(separating_motion(best.effect, trials[i].effect)
                                    for i in group[1:])
-            ambiguous.append(Ambiguity(ids, motions, evidence, bool(same), best.kind))
+            ambiguous.append(Ambiguity(ids, motions, evidence, bool(same), best.kind,
+                                       equivalent))
             pool = [k for k in pool if k not in ids]
             # one of them explains it, whichever: keep the best in the working model (not among
             # the selected, never in the ladder) so that the others are judged on what is left
-            work_terms.append((best.effect, best.nl))
+            work_terms = list(best.fit.terms)
             active, work = problem.flowing(work_terms)
             continue
         runner = None
@@ -364,7 +388,7 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
             runner = RunnerUp(trials[i].kind, share, c)
         chosen[best.kind] = candidate(active, best, runner)
         selected_terms.append((best.effect, best.nl))
-        work_terms.append((best.effect, best.nl))
+        work_terms = list(best.fit.terms)
         active, work = problem.flowing(work_terms)
         chosen[best.kind] = replace(chosen[best.kind], error_after=rms(work, problem),
                                     heldout_after=rms(work, problem, heldout=True))

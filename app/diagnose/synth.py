@@ -84,6 +84,9 @@ def synthesize(cycle: LoadCycle, pds: Pds, transmission: Transmission,
         motion = source.at(u, t)
         placed = [(h, effect(h.effect)) for h in mine if h.effect not in SPECIAL]
         values = {id(h): {**e.defaults(source), **h.params} for h, e in placed}
+        for h, e in placed:  # a Stribeck excess rides on the Coulomb term's reversal
+            values[id(h)] = e.inherit(values[id(h)], [(f, values[id(g)]) for g, f in placed],
+                                      source)
         # load-side torques are load torque: the power flow follows τ_l + Δτ_l (E2)
         rows = source.at(grid.x, grid.x)
         load = sum((transmission.ratio * e.contribution(rows, values[id(h)]) / rows.factor

@@ -150,3 +150,36 @@ def test_no_false_alarm_on_controls_it_did_not_make(bench):
             if r.selected or r.ambiguous or r.unexplained:
                 alarms.append((name, a.axis, r.selected, r.unexplained))
     assert not alarms, alarms
+
+
+def test_friction_with_a_sharp_reversal_hiding_an_offset(bench):
+    # a compensated joint: Coulomb friction whose mean over the cycle cancels an offset, until
+    # the friction is in; its reversal much sharper than the first smoothing chosen alone
+    r, _ = run(bench, "joint", "joint", [Hidden("coulomb", "motor", {"F": 1.0, "eps": 0.026}),
+                                         Hidden("viscous", "load", {"b": 1.0}),
+                                         Hidden("offset", "load", {"tau_0": -1.0})], 8.0)
+    consistent(r)
+    assert set(r.selected) == {"coulomb", "viscous", "offset"} and not r.ambiguous
+    assert not r.unexplained
+    assert r.ladder[-1].rms <= 1.05 * r.noise
+
+
+def test_cogging_crossed_only_twice_in_the_travel_is_found_at_its_order(bench):
+    r, _ = run(bench, "joint", "joint",
+               [Hidden("cogging", "motor", {"A": 1.0, "order": 12.0, "phase": 2.4})], 7.0)
+    consistent(r)
+    assert r.selected == ("cogging",) and not r.unexplained
+    fitted = next(c for c in r.candidates if c.effect == "cogging")
+    assert fitted.params["order"].value == 12
+
+
+def test_a_stribeck_curve_through_a_slow_reversal_is_coulomb_and_stribeck(bench):
+    # the breakaway excess rides on the same atan pre-sliding transition as the Coulomb level
+    r, _ = run(bench, "belt", "x", [Hidden("stribeck", "load", {"F_s": 1.0, "F": 1.2,
+                                                                 "omega_s": 19.5, "eps": 1.3,
+                                                                 "atan": 1.0})], 10.0)
+    consistent(r)
+    assert set(r.selected) == {"coulomb", "stribeck"} and not r.ambiguous
+    assert not r.unexplained
+    coulomb = next(c for c in r.candidates if c.effect == "coulomb")
+    assert coulomb.params["shape"].value == 1
