@@ -28,9 +28,17 @@ def read_text(path: Path) -> str:
         raise KaplaneError(str(path), f"byte {exc.start}", "UTF-8 text", "undecodable bytes") from exc
 
 
-#: PyYAML's safe loader, in C when libyaml is there (a 10,000-entry catalogue parses ~8x faster);
-#: both build only plain data, nothing in a document is evaluated.
-SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+class SafeLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """PyYAML's safe loader, in C when libyaml is there (a 10,000-entry catalogue parses ~8x
+    faster); it builds only plain data, nothing in a document is evaluated. A string is its
+    node's text, as the safe constructor makes it, without its generic dispatch (most scalars of
+    a catalogue are strings: its construction takes half the time)."""
+
+    def construct_object(self, node, deep=False):
+        if type(node) is yaml.ScalarNode and node.tag == "tag:yaml.org,2002:str":
+            return node.value
+        return super().construct_object(node, deep)
+
 #: Most nodes a YAML document may expand to (aliases counted at every use): far above any real
 #: catalogue, far below an alias bomb ("billion laughs").
 MAX_YAML_NODES = 2_000_000
@@ -47,7 +55,7 @@ def load_yaml(path: Path) -> Any:
     """
     text = read_text(path)
     try:
-        doc = yaml.load(text, Loader=SAFE_LOADER)
+        doc = yaml.load(text, Loader=SafeLoader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else None
