@@ -183,3 +183,14 @@ def test_a_stribeck_curve_through_a_slow_reversal_is_coulomb_and_stribeck(bench)
     assert not r.unexplained
     coulomb = next(c for c in r.candidates if c.effect == "coulomb")
     assert coulomb.params["shape"].value == 1
+
+
+def test_inertia_and_kt_on_an_all_inertia_load_are_equivalent_not_undecided(bench):
+    # an indexing table's load is its inertia: a torque-constant error differs from an inertia
+    # error by far less than the acceptance standard names, whatever the folds say
+    r, _ = run(bench, "indexing-table", "table", [Hidden("inertia", "load", {"dJ": 1.0})], 4.0)
+    consistent(r)
+    assert not r.selected and len(r.ambiguous) == 1 and not r.unexplained
+    group = r.ambiguous[0]
+    assert {"inertia", "kt"} <= set(group.effects) and group.equivalent
+    assert "same model on this trace" in group.evidence
