@@ -274,3 +274,23 @@ def test_the_pairs_filter_may_name_the_pds_margins_of_another_axis(study):
                            and len(sheet.rows_model) < 40)
         assert sorted(r.key for r in sheet.rows_model) == expected and expected
     drive(study, scenario)
+
+
+def test_one_pairs_screen_opens_on_each_pds_in_turn_with_no_filter_left(study):
+    async def scenario(app, pilot):
+        first = None
+        for pds in ("PDS4", "PDS2", "PDS4"):
+            app.screen.query_one(Sheet).move_to_key(pds)
+            await pilot.press("enter")
+            assert await until(pilot, lambda: isinstance(app.screen, FeasibilityScreen))
+            screen, sheet = app.screen, app.screen.query_one(Sheet)
+            assert await until(pilot, lambda: sheet.rows_model and all(  # noqa: B023
+                r.key.startswith(f"{pds}/") for r in sheet.rows_model))
+            assert len(sheet.rows_model) == 8 and screen.filter.describe() == f"PDS {pds}"
+            assert first is None or screen is first
+            first = screen
+            await pilot.press("f")  # feasible only: gone when the screen opens again
+            assert await until(pilot, lambda: screen.filter.feasible_only)  # noqa: B023
+            await pilot.press("escape", "escape")
+            assert await until(pilot, lambda: isinstance(app.screen, TriageScreen))
+    drive(study, scenario)

@@ -32,10 +32,17 @@ class FeasibilityScreen(SheetScreen):
         Binding("d", "detail", "Detail", id="pairs.detail", show=False),
     ]
     SHEET_ID = "pairs-sheet"
+    #: The name the triage sheet installs its one pairs screen under.
+    NAME = "pairs"
 
     def __init__(self, pds_id: str | None = None) -> None:
         super().__init__(RowFilter(pds=pds_id))
         self.chosen_pds = pds_id
+
+    def open_on(self, pds_id: str) -> None:
+        """Show the pairs of this PDS, no other filter, when the screen is next shown."""
+        self.filter, self.chosen_pds = RowFilter(pds=pds_id), pds_id
+        self.stale = self.is_mounted  # a new screen draws itself when it mounts
 
     def columns(self):
         return FEASIBILITY_COLUMNS

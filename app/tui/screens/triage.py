@@ -54,11 +54,16 @@ class TriageScreen(SheetScreen):
         self.action_open_pairs()
 
     def action_open_pairs(self) -> None:
+        """The pairs of the PDS under the cursor: one pairs screen, made once and opened on
+        each PDS in turn (no new screen to build and style at every Enter)."""
         row = self.sheet.current_row
         if row is not None:
             from app.tui.screens.feasibility import FeasibilityScreen
 
-            self.app.push_screen(FeasibilityScreen(pds_id=row.key))
+            if not self.app.is_screen_installed(FeasibilityScreen.NAME):
+                self.app.install_screen(FeasibilityScreen(), FeasibilityScreen.NAME)
+            self.app.get_screen(FeasibilityScreen.NAME).open_on(row.key)
+            self.app.push_screen(FeasibilityScreen.NAME)
 
     def action_detail(self) -> None:
         row = self.sheet.current_row
