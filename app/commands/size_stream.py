@@ -41,6 +41,7 @@ def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_onl
         return buffer
 
     header = fmt == "csv"
+    texts: dict[tuple[str, ...], object] = {}  # each label list as a polars Series, made once
     with ThreadPoolExecutor(max_workers=WORKERS) as workers:
         ahead: deque = deque()
         for a in axes:
@@ -48,7 +49,7 @@ def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_onl
             ps, ts = pair_order(table, feasible_only, sort)
             for start in range(0, len(ps), CHUNK):
                 cols = pair_columns(table, ps[start:start + CHUNK], ts[start:start + CHUNK])
-                frame = pl.DataFrame({k: _column(pl, cols[k]) for k in STREAM_KEYS},
+                frame = pl.DataFrame({k: _column(pl, cols[k], texts) for k in STREAM_KEYS},
                                      nan_to_null=True)
                 if len(ahead) == WORKERS:
                     out.write(ahead.popleft().result().getbuffer())
@@ -61,11 +62,14 @@ def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_onl
     out.flush()
 
 
-def _column(pl, values: np.ndarray | Labels):
-    """One column for the frame: texts gathered by polars from their few labels, floats with
-    ±inf as NaN (which the frame turns into null), anything else as it is."""
+def _column(pl, values: np.ndarray | Labels, texts: dict):
+    """One column for the frame: texts gathered by polars from their labels (`texts` keeps the
+    Series of each label list), floats with ±inf as NaN (which the frame turns into null),
+    anything else as it is."""
     if isinstance(values, Labels):
-        return pl.Series(values.texts, dtype=pl.String).gather(values.codes)
-    if values.dtype.kind != "f":
+        if values.texts not in texts:
+            texts[values.texts] = pl.Series(values.texts, dtype=pl.String)
+        return texts[values.texts].gather(values.codes)
+    if values.dtype.kind != "f" or not np.isinf(values).any():
         return values
     return np.where(np.isfinite(values), values, np.nan)

@@ -109,16 +109,18 @@ def _at_most(key: np.ndarray, count: int) -> np.ndarray:
     return np.ones(len(key), dtype=bool) if np.isnan(kth) else key <= kth
 
 
-def limiting_codes(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """`table.limiting` of many pairs at once, as an index into `MARGIN_KEYS`."""
-    flat = _flat_index(table, p, t)
-    stacked = np.stack([getattr(table, k).reshape(-1).take(flat) for k in MARGIN_KEYS])
+def limiting_codes(margins: list[np.ndarray]) -> np.ndarray:
+    """`PairTable.limiting` of many pairs at once from their margins (one array per key of
+    `MARGIN_KEYS`, in order), as an index into `MARGIN_KEYS`."""
+    stacked = np.stack(margins)
     return np.argmin(np.where(np.isfinite(stacked), stacked, np.inf), axis=0)
 
 
 def limiting_keys(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
     """`table.limiting` of many pairs at once: the key of each pair's smallest margin."""
-    return np.asarray(MARGIN_KEYS)[limiting_codes(table, p, t)]
+    flat = _flat_index(table, p, t)
+    margins = [getattr(table, k).reshape(-1).take(flat) for k in MARGIN_KEYS]
+    return np.asarray(MARGIN_KEYS)[limiting_codes(margins)]
 
 
 #: The columns of one pair in the streamed outputs (`size --format jsonl|csv`), in order.
@@ -150,7 +152,7 @@ def pair_columns(table: PairTable, p: np.ndarray, t: np.ndarray) -> dict[str, np
     cols.update({k: getattr(table, k).reshape(-1).take(flat)
                  for k in (*PAIR_VALUES, *MARGIN_KEYS, "matchable", "feasible", "feasible_exact",
                            "worst")})
-    cols["limiting"] = Labels(MARGIN_KEYS, limiting_codes(table, p, t))
+    cols["limiting"] = Labels(MARGIN_KEYS, limiting_codes([cols[k] for k in MARGIN_KEYS]))
     return cols
 
 
