@@ -54,6 +54,11 @@ def time_view(p: int, t: int):
     return build
 
 
+#: The variants figure of the last (cycles, axis), kept with its cycles (so their ids stay
+#: unique): a function of those alone (cycles are frozen), so `v` again opens at once.
+_LAST_VARIANTS: dict[tuple, tuple] = {}
+
+
 def variants_view(session):
     """Builder of the cycle variants side by side (paper Figs 14-16 style): one column per cycle
     of the study, mixed curves solid and dynamic-only dashed, for the current axis."""
@@ -61,8 +66,13 @@ def variants_view(session):
 
     cycles = [v.cycle for v in session.variants]
     names = ", ".join(v.label for v in session.variants)
+    key = (tuple(id(c) for c in cycles), session.axis_name)
+    if key not in _LAST_VARIANTS:
+        figure = payload_figure(cycles, (session.axis_name,))
+        _LAST_VARIANTS.clear()
+        _LAST_VARIANTS[key] = (cycles, figure)
     return (f"{session.axis_name}: {len(cycles)} cycle variants ({names}); dashed: dynamic only",
-            payload_figure(cycles, (session.axis_name,)))
+            _LAST_VARIANTS[key][1])
 
 
 def report_inputs(session):

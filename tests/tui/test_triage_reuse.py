@@ -33,3 +33,25 @@ def test_rows_of_untouched_entries_are_reused_and_equal_fresh_ones(study):
     s.undo()
     rows = sheets.triage_rows(s.sizing(), False)
     assert shown(rows) == shown(before) and rows[2].cells["tau_rated"].text == "0.70 N*m"
+
+
+def test_the_variants_figure_is_built_once_per_cycles_and_axis(study, make_cycle, tmp_path):
+    import numpy as np
+
+    from app.plots.payload import payload_figure
+    from app.tui import figures
+    from app.tui.session import Session
+
+    cycle, catalog = study
+    heavy = make_cycle(tmp_path / "synthetic-3kg.csv", 3.0)
+    session = Session.open([cycle, heavy], catalog)
+    first = figures.variants_view(session)[1]
+    assert figures.variants_view(session)[1] is first  # the second `v` builds nothing
+    session.set_axis(1)
+    second = figures.variants_view(session)[1]
+    for axis, got in (("x", first), ("z", second)):
+        want = payload_figure([v.cycle for v in session.variants], (axis,))
+        assert [s.key for p in got.panels for s in p.series] == \
+            [s.key for p in want.panels for s in p.series]
+        assert all(np.array_equal(a.y, b.y) for p, q in zip(got.panels, want.panels)
+                   for a, b in zip(p.series, q.series))

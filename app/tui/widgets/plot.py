@@ -49,12 +49,18 @@ def raster_segments(raster: PanelRaster, base: Style) -> list[list[Segment]]:
     chars, colors, emph = raster.chars, raster.colors, raster.emphasis
     width = chars.shape[1]
     change = (colors[:, 1:] != colors[:, :-1]) | (emph[:, 1:] != emph[:, :-1])
+    styles: dict[tuple, Style] = {}
     out = []
     for row in range(chars.shape[0]):
         cuts = [0, *(np.flatnonzero(change[row]) + 1).tolist(), width]
-        line, tint, bold = chars[row], colors[row], emph[row]
-        out.append([Segment("".join(line[a:b]), base + rgb_style(tint[a], bool(bold[a])))
-                    for a, b in zip(cuts, cuts[1:])])
+        line, tint, bold = chars[row], colors[row].tolist(), emph[row].tolist()
+        runs = []
+        for a, b in zip(cuts, cuts[1:]):
+            look = (tint[a], bold[a])
+            if look not in styles:
+                styles[look] = base + rgb_style(*look)
+            runs.append(Segment("".join(line[a:b]), styles[look]))
+        out.append(runs)
     return out
 
 
@@ -152,15 +158,24 @@ class PlotView(Widget, can_focus=True):
             note = "(nothing to plot)" if self.figure is None else "(too small to plot)"
             first = Strip([Segment(note, base + Style(dim=True))]).crop_extend(0, width, base)
             return [first] + [Strip.blank(width, base)] * (height - 1)
-        rows: list[list[Segment]] = [[Segment(" " * width, base)] for _ in range(height)]
+        # the panels tile the area without overlapping: each row is its panels' runs in column
+        # order with blanks between, cut to the width once
+        pieces: list[list[tuple[int, int, list[Segment]]]] = [[] for _ in range(height)]
         for r, c, raster in self._rasters:
+            cells = raster.chars.shape[1]
             for k, segments in enumerate(raster_segments(raster, base)):
                 if r + k < height:
-                    line = Strip(rows[r + k])
-                    drawn = Strip(segments)
-                    rows[r + k] = [*line.crop_extend(0, c, base), *segments,
-                                   *line.crop(c + drawn.cell_length, width)]
-        return [Strip(segments).crop_extend(0, width, base) for segments in rows]
+                    pieces[r + k].append((c, cells, segments))
+        out = []
+        for row in pieces:
+            segments, at = [], 0
+            for c, cells, runs in sorted(row, key=lambda piece: piece[0]):
+                if c > at:
+                    segments.append(Segment(" " * (c - at), base))
+                segments += runs
+                at = c + cells
+            out.append(Strip(segments).crop_extend(0, width, base))
+        return out
 
     def point_keys(self) -> list[str]:
         """Keys of the keyed points now drawn, left to right (the order `]` steps through)."""
