@@ -125,7 +125,7 @@ class _Entry:
         if not isinstance(data, dict):
             raise KaplaneError(origin, where, "a mapping of fields (id, name, ...)",
                                type(data).__name__)
-        unknown = sorted(str(k) for k in data if k not in allowed)
+        unknown = sorted(str(k) for k in data.keys() - allowed)
         if unknown:
             raise KaplaneError(origin, f"{where}.{unknown[0]}",
                                "one of the fields " + ", ".join(sorted(allowed)), "an unknown field")
