@@ -144,23 +144,24 @@ KEYS = (("question_mark", "help", "escape"), ("m", "efficiency mode", None),
         ("k", "cursor up", None))
 
 
-async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, float]:
-    """Median key → repainted screen for each of KEYS, and the floor: an unbound key (F12)
+async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, float]:
+    """Median key → repainted screen for each of KEYS (wall and the process's CPU time: on a
+    shared machine the wall time is mostly waiting), and the floor: an unbound key (F12)
     followed by the same full repaint."""
     from app.tui.app import KaplaneApp
     from app.tui.screens.triage import TriageScreen
 
     app = KaplaneApp([cycle], catalog)
 
-    async def timed(pilot, key: str) -> float:
-        t = time.perf_counter()
+    async def timed(pilot, key: str) -> tuple[float, float]:
+        t, c = time.perf_counter(), time.process_time()
         await pilot.press(key)
         await app.workers.wait_for_complete()
         await pilot.pause()
         app.screen._compositor.render_update(full=True)
-        return time.perf_counter() - t
+        return time.perf_counter() - t, time.process_time() - c
 
-    times: dict[int, list[float]] = {i: [] for i in range(len(KEYS))}
+    times: dict[int, list[tuple[float, float]]] = {i: [] for i in range(len(KEYS))}
     floor = []
     async with app.run_test(size=(160, 48)) as pilot:
         while not isinstance(app.screen, TriageScreen):
@@ -172,8 +173,10 @@ async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, float]
                 times[i].append(await timed(pilot, key))
                 if back:
                     await timed(pilot, back)
-            floor.append(await timed(pilot, "f12"))
-    return [statistics.median(times[i]) for i in range(len(KEYS))], statistics.median(floor)
+            floor.append((await timed(pilot, "f12"))[0])
+    return ([statistics.median(w for w, _ in times[i]) for i in range(len(KEYS))],
+            [statistics.median(c for _, c in times[i]) for i in range(len(KEYS))],
+            statistics.median(floor))
 
 
 def main() -> None:
@@ -192,12 +195,13 @@ def main() -> None:
     catalogs = (("paper catalogue", DEFAULT_CATALOG, 100), ("2,000 entries", big, 300))
     catalogs = catalogs[:1] if args.paper_only else catalogs
     for label, catalog, target in catalogs:
-        medians, floor = asyncio.run(key_times(cycle, catalog, args.runs))
+        medians, cpu, floor = asyncio.run(key_times(cycle, catalog, args.runs))
         print(f"keys, {label} (target {target} ms; floor: unbound key + repaint "
               f"{floor * 1e3:.0f} ms):")
-        for (key, what, _), t in zip(KEYS, medians):
+        for (key, what, _), t, c in zip(KEYS, medians, cpu):
             mark = "ok" if t * 1e3 <= target else "SLOW"
-            print(f"  {key:<14} {what:<22} {t * 1e3:6.0f} ms  {mark:<4}  ×{t / floor:.1f} floor")
+            print(f"  {key:<14} {what:<22} {t * 1e3:6.0f} ms  {mark:<4}  ×{t / floor:.1f} floor"
+                  f"  (CPU {c * 1e3:.0f} ms)")
     if args.keys_only:
         return
 
