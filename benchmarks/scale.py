@@ -2,10 +2,11 @@
 
 Each row runs a real `kaplane` command as a subprocess on generated inputs (a catalogue of
 thousands of entries, an hour-long cycle at 1 kHz, a million-row trace) and takes its wall
-time and its peak memory (GNU time's maximum resident set of that command alone); the
-engine-only time is `size_study` on the same inputs, loaded once in this process. Each target is printed with
-whether it is met. The machine's load is printed first: with other work on the cores, every
-time is longer than on an idle machine.
+time, its CPU time (user + system, all threads) and its peak memory (GNU time's maximum
+resident set of that command alone); the engine-only time is `size_study` on the same inputs,
+loaded once in this process. Each target is printed with whether it is met. The machine's load
+is printed first: with other work on the cores every wall time is longer than on an idle
+machine, while the CPU time tells what the command itself spent.
 
     .venv/bin/python benchmarks/scale.py [--keep DIR] [--only NAME ...]
 """
@@ -37,9 +38,12 @@ MB = 1024 * 1024
 
 @dataclass(frozen=True)
 class Run:
-    """One command's wall time (s), peak memory (bytes) and how many bytes it printed."""
+    """One command's wall time (s), its CPU time (user + system, s, every thread; NaN without
+    GNU time), peak memory (bytes) and how many bytes it printed. On shared cores the wall time
+    grows with the others' load, the CPU time much less: both are printed."""
 
     seconds: float
+    cpu: float
     peak: int
     out_bytes: int
     ok: bool
@@ -55,7 +59,7 @@ def run(args: list[str], cwd: Path) -> Run:
     command = [sys.executable, "-m", "app", *args]
     peak_file = cwd / "peak.txt"
     if GNU_TIME.exists():
-        command = [str(GNU_TIME), "-f", "%M", "-o", str(peak_file), *command]
+        command = [str(GNU_TIME), "-f", "%M %U %S", "-o", str(peak_file), *command]
     start = time.perf_counter()
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         child = subprocess.Popen(command, cwd=ROOT, stdout=out, stderr=err,
@@ -67,8 +71,12 @@ def run(args: list[str], cwd: Path) -> Run:
         if code:
             err.seek(0)
             print(f"    ! exit {code}: {err.read().decode()[-300:].strip()}")
-    peak = (int(peak_file.read_text().split()[-1]) if GNU_TIME.exists() else usage.ru_maxrss)
-    return Run(seconds, peak * 1024, size, code == 0)
+    if GNU_TIME.exists():
+        kb, user, system = peak_file.read_text().split()[-3:]
+        peak, cpu = int(kb), float(user) + float(system)
+    else:
+        peak, cpu = usage.ru_maxrss, float("nan")
+    return Run(seconds, cpu, peak * 1024, size, code == 0)
 
 
 def write_catalog(path: Path, n_pds: int, n_tr: int, seed: int) -> None:
@@ -134,8 +142,8 @@ def row(name: str, result: Run, engine: float, targets: list[tuple[str, float, f
     shown = [f"{label} {value:,.3g} {'<' if bound > 0 else '>='} {abs(bound):,g}: "
              + ("met" if (value < bound if bound > 0 else value >= -bound) else "MISSED")
              for label, value, bound in targets]
-    print(f"{name:<46} {result.seconds:7.2f} s {result.peak / MB:7.0f} MB   engine "
-          f"{engine:6.2f} s ({result.seconds / engine:5.1f}x){extra}"
+    print(f"{name:<46} {result.seconds:7.2f} s {result.cpu:6.2f} s {result.peak / MB:6.0f} MB"
+          f"   engine {engine:6.2f} s ({result.seconds / engine:5.1f}x){extra}"
           + ("" if result.ok else "  FAILED"))
     for text in shown:
         print(f"{'':<48}target {text}")
@@ -162,7 +170,8 @@ def main() -> None:
         work.mkdir(parents=True, exist_ok=True)
         print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
               f"default cycle {DEFAULT_CYCLE.name} (3 axes)\n")
-        print(f"{'row':<46} {'time':>9} {'peak':>10}   engine alone (end to end / engine)")
+        print(f"{'row':<46} {'time':>9} {'cpu':>8} {'peak':>9}   engine alone (end to end / "
+              "engine)")
         cycle = str(DEFAULT_CYCLE)
         if "wide" in only:
             wide = work / "wide-10000x20.yaml"
