@@ -7,7 +7,9 @@ and the caller's per-line reader, which names the line of the fault, reads the f
 Measured on a 3.6 M-row, 4-column, 237 MB cycle (2 shared cores): polars 2.9-3.5 s and 366 MB,
 pandas' C parser 1.6-3.5 s but 554 MB and a 0.9-1.2 s import, pyarrow.csv 4.7-5.3 s single
 threaded (339 MB), numpy.loadtxt 25 s, the per-line reader over 30 s. All four agree with
-Python's float() on every value; polars also reads the file without a copy in memory.
+Python's float() on every value. Polars is handed the records in pieces of `SCAN_CHUNK` bytes
+that end at a line end, each parsed into the preallocated columns: given the whole file it held
+a copy of it and of its parse, 422 MB for that hour (279 MB in pieces, as fast).
 """
 
 from __future__ import annotations
