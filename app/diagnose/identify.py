@@ -231,14 +231,20 @@ def settle(problem: AxisProblem, terms: list[Term],
 def confirmed(problem: AxisProblem, terms: list[Term], selected: list[Term],
               sigma: float) -> tuple[list[Term], list[Term]]:
     """The complete model less the selected effects it no longer needs: each is tested as the
-    last one in, on top of all the others refitted, and the weakest that fails a rule is taken
-    out, until every one passes (one that passed when it came in may be explained now by the
-    others, their smoothing or shape chosen again)."""
+    last one in, on top of all the others refitted (what it rides on chosen again without it),
+    and the weakest that fails a rule is taken out and the rest polished again, until every one
+    passes (one that passed when it came in may be explained now by the others, their smoothing
+    or shape chosen again)."""
     while selected:
         flow, _ = problem.flowing(terms)
         failing = []
         for e, nl in selected:
             rest = [t for t in terms if t[0].id != e.id]
+            for j, (other, _) in enumerate(rest):
+                # what it rode on, chosen again without it (a Stribeck excess that only made
+                # up for the wrong Coulomb reversal shape is not needed with the right one)
+                if other.id in e.requires:
+                    rest = flow.repolish(rest, j)
             ev = evaluate(flow, flow.fit(rest), flow.fit(rest + [(e, nl)]), sigma)
             # the evidence is what is tested again: a parameter the others have pushed to the
             # edge of its range (an efficiency at η = 1) does not take out what it explains
@@ -247,8 +253,10 @@ def confirmed(problem: AxisProblem, terms: list[Term], selected: list[Term],
         if not failing:
             break
         weakest = min(failing)[1]
-        terms = [t for t in terms if t[0].id != weakest]
-        selected = [t for t in selected if t[0].id != weakest]
+        # the others' nonlinear values chosen again without it
+        terms = flow.polish([t for t in terms if t[0].id != weakest])
+        by_kind = {e.id: (e, nl) for e, nl in terms}
+        selected = [by_kind[e.id] for e, _ in selected if e.id != weakest]
     return terms, selected
 
 

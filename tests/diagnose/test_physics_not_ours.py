@@ -14,6 +14,7 @@ import pytest
 from app import PROJECT_ROOT
 from app.diagnose.study import diagnose
 from app.model.catalog import load_catalog
+from benchmarks.diagnose_realistic import plan, run_case, setting
 from benchmarks.realistic_traces import Hidden, Recording, bench_catalog, machines, record
 
 
@@ -194,3 +195,16 @@ def test_inertia_and_kt_on_an_all_inertia_load_are_equivalent_not_undecided(benc
     group = r.ambiguous[0]
     assert {"inertia", "kt"} <= set(group.effects) and group.equivalent
     assert "same model on this trace" in group.evidence
+
+
+
+def test_a_tanh_reversal_is_not_atan_plus_a_stribeck_excess():
+    # benchmark case 198: an atan reversal plus a small Stribeck bump imitated the tanh one;
+    # re-tested last, with the Coulomb shape chosen again without it, the excess is not needed
+    catalog, ms = setting()
+    scores, d = run_case(plan(240, 2026, ms)[198], ms, catalog)
+    assert [s.category for s in scores] == ["exact"]
+    r = d.axis("joint").result
+    consistent(r)
+    coulomb = next(c for c in r.candidates if c.effect == "coulomb")
+    assert coulomb.params["shape"].value == 0
