@@ -151,7 +151,9 @@ class Sheet(DataTable):
             self.fixed_columns = next((i for i, c in enumerate(columns) if not c.frozen),
                                       len(columns))
         if not (same_columns and same_rows):
-            self.add_rows([[self._cell(r.cells.get(c.key), c) for c in columns] for r in rows])
+            styles = self._styles()  # once, not per cell: a 500-row sheet has 9,000 cells
+            self.add_rows([[self._cell(r.cells.get(c.key), c, styles) for c in columns]
+                           for r in rows])
         target = next((i for i, r in enumerate(rows) if r.key == keep), 0)
         if rows:
             self.move_cursor(row=target, column=min(col, len(columns) - 1), animate=False)
@@ -192,10 +194,14 @@ class Sheet(DataTable):
             mark = " ▼" if self.sort_reverse else " ▲"
         return Text(c.label + mark, style="bold" if c.field else "")
 
-    def _cell(self, cell, column: Column) -> Text:
+    def _styles(self) -> dict[str, str]:
+        """The style of each cell class, with colour or without."""
+        return MONO_STYLES if self.app.monochrome else KIND_STYLES
+
+    def _cell(self, cell, column: Column, styles: dict[str, str] | None = None) -> Text:
         if cell is None:
             return Text("")
-        styles = MONO_STYLES if self.app.monochrome else KIND_STYLES
+        styles = styles or self._styles()
         width = self._widths.get(column.key)
         text = cell.text if width is None else elide_middle(cell.text, width)
         return Text(text, style=styles.get(cell.kind, ""),
