@@ -150,7 +150,8 @@ class ColumnsDialog(ModalScreen[frozenset[str] | None]):
             yield Label("Columns shown (remembered in the study)", classes="dialog-title")
             yield SelectionList[str](*((c.label, c.key, c.key not in self.hidden)
                                        for c in self.columns), id="columns-list")
-            yield Label("Space shows or hides · Enter applies · Esc cancels", classes="dialog-hint")
+            yield Static("Space shows or hides · Enter applies · Esc cancels",
+                         classes="dialog-hint")  # wraps in a narrow terminal
 
     def action_apply(self) -> None:
         from textual.widgets import SelectionList
