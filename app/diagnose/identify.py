@@ -187,7 +187,9 @@ def trial(problem: AxisProblem, terms: list[Term], e: Effect, base: Fit,
             again = problem.scan(changed, e, problem.fit(changed))
             if again is not None:
                 options.append(problem.repolish(changed + [(e, again)], j))
-    fit = problem.fit(min(options, key=lambda t: problem.fit(t, detail=False).sse))
+    if len(options) > 1:
+        options = [min(options, key=lambda t: problem.fit(t, detail=False).sse)]
+    fit = problem.fit(options[0])
     ev = evaluate(problem, base, fit, problem.noise)
     if refine and accept(ev)[0] and problem.n > fitting.SCAN_SAMPLES:
         fit = problem.fit(problem.refine(list(fit.terms)))
