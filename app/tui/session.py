@@ -62,7 +62,7 @@ class Session:
     def read_layouts(self) -> None:
         """The sheets' layouts from the first cycle's study file (a `KaplaneError` names a
         malformed one; the layouts are then the defaults)."""
-        self.layouts = {}
+        self.layouts = {}  # the defaults, should the file be malformed
         self.layouts = read_layouts(self.layout_file)
 
     @property

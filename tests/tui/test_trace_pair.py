@@ -203,3 +203,24 @@ def test_the_pair_dialog_shows_every_answer_in_a_narrow_terminal(study, size):
         stacked = app.screen.query_one(".dialog-buttons").has_class("-stacked")
         assert stacked == (size[0] < 80)
     drive(study, scenario, size)
+
+
+def test_a_recorded_pair_the_catalogue_lacks_is_told_and_the_cursors_is_diagnosed(
+        study, tmp_path):
+    trace = synth(study, tmp_path / "trace.csv", ("PDS5", "G16"))
+    elsewhere = tmp_path / "elsewhere.csv"
+    elsewhere.write_text(trace.read_text().replace("PDS5 + G16", "PDS99 + G16", 1))
+
+    async def scenario(app, pilot):
+        await started(app, pilot)
+        app.screen.query_one(Sheet).move_to_key("PDS5")
+        cursor = app.session.pair_ids(*app.screen.selected_pair())
+        await pilot.press("M")
+        assert await until(pilot, lambda: isinstance(app.screen, FilePicker))
+        app.screen.dismiss(elsewhere)
+        await settle(app, pilot, lambda: isinstance(app.screen, DiagnoseScreen)
+                     and app.screen.view is not None)
+        assert app.screen.pair == cursor and app.screen.source == "the cursor's pair"
+        assert any("records PDS99 + G16, which the catalogue does not hold" in n.message
+                   for n in app._notifications)
+    run_app(study, None, scenario)
