@@ -93,12 +93,31 @@ def run_app(study, trace, scenario, pair=None, size=(100, 30)):
     asyncio.run(main())
 
 
+async def on_row(app, pilot, pds: str) -> tuple[str, str]:
+    """The triage sheet up with the cursor on `pds`: the pair under the cursor (ids)."""
+    await started(app, pilot)
+    app.screen.query_one(Sheet).move_to_key(pds)
+    return app.session.pair_ids(*app.screen.selected_pair())
+
+
+async def pick(app, pilot, trace) -> None:
+    """M, and the trace chosen in the file picker."""
+    await pilot.press("M")
+    assert await until(pilot, lambda: isinstance(app.screen, FilePicker))
+    app.screen.dismiss(trace)
+
+
+async def diagnosed(app, pilot) -> None:
+    """Until the diagnosis screen shows a finished diagnosis."""
+    await settle(app, pilot, lambda: isinstance(app.screen, DiagnoseScreen)
+                 and app.screen.view is not None)
+
+
 def test_measured_at_start_opens_on_the_traces_own_pair(study, tmp_path):
     trace = synth(study, tmp_path / "trace.csv")
 
     async def scenario(app, pilot):
-        await settle(app, pilot, lambda: isinstance(app.screen, DiagnoseScreen)
-                     and app.screen.view is not None)
+        await diagnosed(app, pilot)
         assert best_pair(app) != TRACE_PAIR  # else the test could not tell the two apart
         assert app.screen.pair == TRACE_PAIR and app.screen.source == "recorded in the trace"
         assert status(app).startswith("x: PDS4 + G9 ")
@@ -109,8 +128,7 @@ def test_measured_at_start_with_a_pair_of_the_command_line_is_not_asked(study, t
     trace = synth(study, tmp_path / "trace.csv")
 
     async def scenario(app, pilot):
-        await settle(app, pilot, lambda: isinstance(app.screen, DiagnoseScreen)
-                     and app.screen.view is not None)
+        await diagnosed(app, pilot)
         assert app.screen.pair == ("PDS5", "G9")
         assert app.screen.source == "--pds/--transmission"
         assert status(app).startswith("x: PDS5 + G9 ")
@@ -121,23 +139,18 @@ def test_the_sheets_m_asks_when_the_cursor_is_on_another_pair(study, tmp_path):
     trace = synth(study, tmp_path / "trace.csv")
 
     async def pick_trace(app, pilot):
-        await pilot.press("M")
-        assert await until(pilot, lambda: isinstance(app.screen, FilePicker))
-        app.screen.dismiss(trace)
+        await pick(app, pilot, trace)
         assert await until(pilot, lambda: isinstance(app.screen, ChoiceDialog))
         return app.screen
 
     async def scenario(app, pilot):
-        await started(app, pilot)
-        app.screen.query_one(Sheet).move_to_key("PDS5")
-        cursor = app.session.pair_ids(*app.screen.selected_pair())
+        cursor = await on_row(app, pilot, "PDS5")
         assert cursor != TRACE_PAIR
         dialog = await pick_trace(app, pilot)
         assert (f"trace.csv was recorded on PDS4 + G9 (its header); the cursor's pair is "
                 f"{' + '.join(cursor)}") in dialog.question
         await pilot.press("c")
-        await settle(app, pilot, lambda: isinstance(app.screen, DiagnoseScreen)
-                     and app.screen.view is not None)
+        await diagnosed(app, pilot)
         assert app.screen.pair == cursor and status(app).startswith(f"x: {' + '.join(cursor)} ")
         await pilot.press("escape")
         assert await until(pilot, lambda: not isinstance(app.screen, DiagnoseScreen))
@@ -150,16 +163,12 @@ def test_the_sheets_m_asks_when_the_cursor_is_on_another_pair(study, tmp_path):
 
         await pick_trace(app, pilot)
         await pilot.press("t")
-        await settle(app, pilot, lambda: isinstance(app.screen, DiagnoseScreen)
-                     and app.screen.view is not None)
+        await diagnosed(app, pilot)
         assert app.screen.pair == TRACE_PAIR and status(app).startswith("x: PDS4 + G9 ")
 
         # M on the diagnosis screen: another trace of another pair asks again, against the
         # pair on show
-        other = synth(study, tmp_path / "other.csv", ("PDS3", "G9"))
-        await pilot.press("M")
-        assert await until(pilot, lambda: isinstance(app.screen, FilePicker))
-        app.screen.dismiss(other)
+        await pick(app, pilot, synth(study, tmp_path / "other.csv", ("PDS3", "G9")))
         assert await until(pilot, lambda: isinstance(app.screen, ChoiceDialog))
         assert "the pair on show is PDS4 + G9" in app.screen.question
         await pilot.press("t")
@@ -171,15 +180,9 @@ def test_the_sheets_m_asks_when_the_cursor_is_on_another_pair(study, tmp_path):
 
 def test_a_trace_of_the_cursors_own_pair_opens_without_asking(study, tmp_path):
     async def scenario(app, pilot):
-        await started(app, pilot)
-        app.screen.query_one(Sheet).move_to_key("PDS3")
-        cursor = app.session.pair_ids(*app.screen.selected_pair())
-        trace = synth(study, tmp_path / "trace.csv", cursor)
-        await pilot.press("M")
-        assert await until(pilot, lambda: isinstance(app.screen, FilePicker))
-        app.screen.dismiss(trace)
-        await settle(app, pilot, lambda: isinstance(app.screen, DiagnoseScreen)
-                     and app.screen.view is not None)
+        cursor = await on_row(app, pilot, "PDS3")
+        await pick(app, pilot, synth(study, tmp_path / "trace.csv", cursor))
+        await diagnosed(app, pilot)
         assert app.screen.pair == cursor and app.screen.source == "recorded in the trace"
     run_app(study, None, scenario)
 
@@ -212,14 +215,9 @@ def test_a_recorded_pair_the_catalogue_lacks_is_told_and_the_cursors_is_diagnose
     elsewhere.write_text(trace.read_text().replace("PDS5 + G16", "PDS99 + G16", 1))
 
     async def scenario(app, pilot):
-        await started(app, pilot)
-        app.screen.query_one(Sheet).move_to_key("PDS5")
-        cursor = app.session.pair_ids(*app.screen.selected_pair())
-        await pilot.press("M")
-        assert await until(pilot, lambda: isinstance(app.screen, FilePicker))
-        app.screen.dismiss(elsewhere)
-        await settle(app, pilot, lambda: isinstance(app.screen, DiagnoseScreen)
-                     and app.screen.view is not None)
+        cursor = await on_row(app, pilot, "PDS5")
+        await pick(app, pilot, elsewhere)
+        await diagnosed(app, pilot)
         assert app.screen.pair == cursor and app.screen.source == "the cursor's pair"
         assert any("records PDS99 + G16, which the catalogue does not hold" in n.message
                    for n in app._notifications)
