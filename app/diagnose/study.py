@@ -250,8 +250,16 @@ def study_document(diagnosis: Diagnosis, cycle_file: str, catalog_file: str,
 
 
 def save_study(path: str | os.PathLike, document: Mapping[str, Any]) -> None:
-    """Write the study YAML atomically."""
-    atomic_write(path, yaml.safe_dump(dict(document), sort_keys=False, allow_unicode=True))
+    """Write the study YAML atomically, keeping the sections of the file it does not write (the
+    TUI's `sheets` layouts); a file that is not a YAML mapping is refused, never overwritten."""
+    kept: dict[str, Any] = {}
+    if Path(path).exists():
+        old = load_yaml(Path(path))
+        if old is not None and not isinstance(old, dict):
+            raise KaplaneError(str(path), None, "a YAML mapping (the study)", type(old).__name__)
+        kept = {k: v for k, v in (old or {}).items() if k not in document}
+    atomic_write(path, yaml.safe_dump({**dict(document), **kept}, sort_keys=False,
+                                      allow_unicode=True))
 
 
 def load_study(path: str | os.PathLike) -> dict[str, Any]:

@@ -184,3 +184,17 @@ def test_write_corrected_needs_an_added_effect(tmp_path, capsys):
                  str(tmp_path / "none.csv"), "--write-corrected", str(tmp_path / "c.csv")]) == 2
     assert "--write-corrected: expected an effect added with --add" in capsys.readouterr().err
     assert not (tmp_path / "c.csv").exists()
+
+
+def test_saving_a_study_keeps_the_sections_it_does_not_write(tmp_path, coulomb_added):
+    # the TUI keeps its sheets' columns in the same file; a save from the command line keeps them
+    path = study_path(tmp_path / "arm.yaml")
+    path.write_text("sheets:\n  triage:\n    hidden: [J_m]\nadded:\n  x: []\n")
+    save_study(path, study_document(coulomb_added, "arm.yaml", "paper.yaml", "trace.csv"))
+    doc = load_study(path)
+    assert doc["sheets"] == {"triage": {"hidden": ["J_m"]}}
+    assert added_ids(doc) == {"x": ("coulomb@motor", "kt")}
+    path.write_text("- not\n- a study\n")
+    with pytest.raises(KaplaneError, match="a YAML mapping"):
+        save_study(path, study_document(coulomb_added, "arm.yaml", "paper.yaml", "trace.csv"))
+    assert path.read_text() == "- not\n- a study\n"
