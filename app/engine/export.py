@@ -76,7 +76,8 @@ def pair_order(table: PairTable, feasible_only: bool = False, sort: str = "margi
     ratio, size = table.ratio[t], table.tau_rated[p]
     keys = {"margin": lambda: (-pairs(table.worst),), "size": lambda: (size, ratio),
             "pds": lambda: (p, ratio), "ratio": lambda: (ratio, p),
-            "rms": lambda: (-pairs(table.m_tau_rated),), "peak": lambda: (-pairs(table.m_tau_peak),),
+            "rms": lambda: (-pairs(table.m_tau_rated),),
+            "peak": lambda: (-pairs(table.m_tau_peak),),
             "speed": lambda: (-pairs(table.m_v),)}[sort]()
     later = ~pairs(table.feasible)
     if 0 < limit < len(p):
@@ -93,9 +94,10 @@ def pair_count(table: PairTable, feasible_only: bool = False) -> int:
 
 def _leading(later: np.ndarray, key: np.ndarray, limit: int) -> np.ndarray:
     """The indices, in their order within each group, of every pair that may be among the first
-    `limit` by (later, key) (False before True, NaN keys last, as `np.lexsort`): the first group whole if the limit
-    reaches past it, and of the group where it falls those whose key is at most the limit's
-    (every tie with it too). The others come after all of these whatever the later keys."""
+    `limit` by (later, key) (False before True, NaN keys last, as `np.lexsort`): the first
+    group whole if the limit reaches past it, and of the group where it falls those whose key
+    is at most the limit's (every tie with it too). The others come after all of these,
+    whatever the later keys."""
     first = np.flatnonzero(~later)
     if len(first) >= limit:
         return first[_at_most(key[first], limit)]

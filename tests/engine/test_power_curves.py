@@ -31,10 +31,11 @@ def test_curves_of_parts_from_one_sort_are_each_parts_own(seed):
     q[rng.random(n) < 0.2] = 0.0
     w = rng.uniform(0, 1, n)
     forward = rng.random(n) < 0.6
-    for mask, curve in zip((None, forward, ~forward), regen_curves(p, q, w, (None, forward, ~forward))):
+    parts = (None, forward, ~forward)
+    for mask, curve in zip(parts, regen_curves(p, q, w, parts)):
         alone = regen_curve(*(x if mask is None else x[mask] for x in (p, q, w)))
-        for mine, theirs in ((curve.a, alone.a), (curve.b, alone.b), (curve.corners, alone.corners)):
-            assert mine.tobytes() == theirs.tobytes()
+        for field in ("a", "b", "corners"):
+            assert getattr(curve, field).tobytes() == getattr(alone, field).tobytes()
 
 
 @pytest.mark.parametrize("seed", range(20))
