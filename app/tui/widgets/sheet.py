@@ -12,7 +12,7 @@ from rich.cells import cell_len
 from rich.text import Text
 from textual.binding import Binding
 from textual.coordinate import Coordinate
-from textual.geometry import Region
+from textual.geometry import Region, Size
 from textual.message import Message
 from textual.widgets import DataTable
 
@@ -34,6 +34,22 @@ SORT_DEPTH = 3
 MIN_ELASTIC = 6
 #: Cells `<` and `>` take off or add to a column.
 WIDTH_STEP = 2
+
+
+class CellText(Text):
+    """A cell's text, which Textual need not measure: every column is given its width (its
+    widest text, as Textual would find it), and Textual's DataTable measures each cell of each
+    new row through `console.options` unless the cell has no `__rich_measure__` (~17 µs a
+    cell: 150 ms for the 9,000 cells of a 500-row sheet)."""
+
+    __slots__ = ()
+    __rich_measure__ = None
+
+
+def _natural_width(header: str, key: str, rows: list[Row]) -> int:
+    """The width Textual gives a column sized by its content: its widest text or header."""
+    return max([cell_len(header)] + [cell_len(r.cells[key].text)
+                                           for r in rows if key in r.cells])
 
 
 def _shown(cell) -> tuple[str, str] | None:
@@ -95,6 +111,9 @@ class Sheet(DataTable):
         #: column of fixed width is shown at ({key: cells}; the others take their content's).
         self.fitted: dict[str, int] = {}
         self._widths: dict[str, int] = {}
+        #: (key, header, width) of each column in the table: a show that changes none of them
+        #: keeps the columns.
+        self._heads: list[tuple[str, str, int]] = []
         self.rows_model: list[Row] = []
         self.all_rows: list[Row] = []
         #: (column key, descending) of the sorts asked for, the leading one last.
@@ -136,21 +155,26 @@ class Sheet(DataTable):
                 rows = sort_rows(rows, key, reverse)
         self.all_rows = rows
         rows = rows[:MAX_ROWS]
-        same_columns = [c.key for c in columns] == [c.key for c in self.columns_spec]
+        fixed = self._fixed_widths(columns, rows)
+        labels = [(c.key, self._header(c).plain) for c in columns]
+        heads = [(key, label, fixed[key] if key in fixed else _natural_width(label, key, rows))
+                 for key, label in labels]
         same_rows = [r.key for r in rows] == [r.key for r in self.rows_model]
-        old_rows, self.columns_spec, self.rows_model = self.rows_model, columns, rows
-        if same_columns and same_rows:
+        same_labels = labels == [h[:2] for h in self._heads]
+        old_rows, old_fixed = self.rows_model, self._widths
+        self.columns_spec, self.rows_model, self._widths = columns, rows, fixed
+        if same_rows and same_labels and fixed == old_fixed:
+            self._resize(heads)
             self._update_changed(old_rows)
-        elif same_columns:
-            self.clear(columns=False)
         else:
-            self.clear(columns=True)
-            self._widths = self._fixed_widths(columns, rows)
-            for c in columns:
-                self.add_column(self._header(c), key=c.key, width=self._widths.get(c.key))
-            self.fixed_columns = next((i for i, c in enumerate(columns) if not c.frozen),
-                                      len(columns))
-        if not (same_columns and same_rows):
+            same_columns = heads == self._heads
+            self.clear(columns=not same_columns)
+            if not same_columns:
+                self._heads = heads
+                for c, (key, _, width) in zip(columns, heads):
+                    self.add_column(self._header(c), key=key, width=width)
+                self.fixed_columns = next((i for i, c in enumerate(columns) if not c.frozen),
+                                          len(columns))
             styles = self._styles()  # once, not per cell: a 500-row sheet has 9,000 cells
             self.add_rows([[self._cell(r.cells.get(c.key), c, styles) for c in columns]
                            for r in rows])
@@ -172,21 +196,27 @@ class Sheet(DataTable):
         return out
 
     def relayout(self) -> None:
-        """Build the table again with the layout and widths as they are now."""
-        columns, self.columns_spec = self.all_columns, []
-        self.show(columns, self.all_rows)
+        """Show the rows again with the layout and widths as they are now."""
+        self.show(self.all_columns, self.all_rows)
+
+    def _resize(self, heads: list[tuple[str, str, int]]) -> None:
+        """Give the columns these widths, those of the texts now (the same columns and rows:
+        a mode whose rejection texts are longer widens their column, no row added again)."""
+        if heads != self._heads:
+            self._heads = heads
+            for key, _, width in heads:
+                self.columns[key].width = width
+            self.virtual_size = Size(sum(c.get_render_width(self) for c in self.columns.values()),
+                                     self.virtual_size.height)
 
     def _update_changed(self, old_rows: list[Row]) -> None:
-        """Rewrite only the cells whose text or class changed (the same rows in the same order):
-        an edit of one entry then costs a few cells, not a re-measure of the whole table. A
-        column widens for a wider text; it keeps its width for a narrower one (shrinking it
-        would re-measure every cell of the column)."""
+        """Rewrite only the cells whose text or class changed (the same rows in the same order,
+        every column as wide as before): an edit of one entry then costs a few cells."""
         for i, (old, new) in enumerate(zip(old_rows, self.rows_model)):
             for j, c in enumerate(self.columns_spec):
-                was, now = old.cells.get(c.key), new.cells.get(c.key)
-                if _shown(was) != _shown(now):
-                    wider = cell_len(now.text if now else "") > cell_len(was.text if was else "")
-                    self.update_cell_at(Coordinate(i, j), self._cell(now, c), update_width=wider)
+                now = new.cells.get(c.key)
+                if _shown(old.cells.get(c.key)) != _shown(now):
+                    self.update_cell_at(Coordinate(i, j), self._cell(now, c))
 
     def _header(self, c: Column) -> Text:
         mark = ""
@@ -200,12 +230,12 @@ class Sheet(DataTable):
 
     def _cell(self, cell, column: Column, styles: dict[str, str] | None = None) -> Text:
         if cell is None:
-            return Text("")
+            return CellText("")
         styles = styles or self._styles()
         width = self._widths.get(column.key)
         text = cell.text if width is None else elide_middle(cell.text, width)
-        return Text(text, style=styles.get(cell.kind, ""),
-                    justify="right" if column.numeric else "left")
+        return CellText(text, style=styles.get(cell.kind, ""),
+                        justify="right" if column.numeric else "left")
 
     def move_to_key(self, key: str) -> bool:
         """Put the cursor on the row with this key (e.g. a point picked on the plot)."""
@@ -280,8 +310,7 @@ class Sheet(DataTable):
             return
         reverse = not self.sort_reverse if self.sort_key == c.key else False
         self.sorts = [s for s in self.sorts if s[0] != c.key][-(SORT_DEPTH - 1):] + [(c.key, reverse)]
-        columns, self.columns_spec = self.columns_spec, []  # new headers: the columns again
-        self.show(columns, self.all_rows)
+        self.show(self.all_columns, self.all_rows)
 
     # --- search and jump ------------------------------------------------------------------
     def find(self, text: str, start: int, step: int = 1) -> bool:
