@@ -47,23 +47,41 @@ def regen_curves(p: np.ndarray, q: np.ndarray, w: np.ndarray,
     moving = q != 0
     index = np.flatnonzero(moving)
     corners = -p[index] / q[index]
-    order = np.argsort(corners, kind="stable")
+    order = stable_order(corners)
     index, corners = index[order], corners[order]
     del order
+    wp_all, wq_all = (w * p)[index], (w * q)[index]  # in corner order, for each part to take
     curves = []
     for part in parts:
         if part is None:
-            chosen, at, zero = index, corners, ~moving
+            at, wp, wq, zero = corners, wp_all, wq_all, ~moving
         else:
             keep = part[index]
-            chosen, at, zero = index[keep], corners[keep], part & ~moving
+            at, wp, wq, zero = corners[keep], wp_all[keep], wq_all[keep], part & ~moving
         constant = float(np.sum(w[zero] * np.maximum(0.0, -p[zero])))
-        wp, wq = w[chosen] * p[chosen], w[chosen] * q[chosen]
         up = wq > 0
         # crossing a corner from the left: an up sample leaves (−), a down sample joins (+)
         sign = np.where(up, -1.0, 1.0)
-        a = np.concatenate(([-np.sum(wp[up])], -np.sum(wp[up]) - np.cumsum(sign * wp))) + constant
-        b = np.concatenate(([-np.sum(wq[up])], -np.sum(wq[up]) - np.cumsum(sign * wq)))
         start = int(np.searchsorted(at, 0.0, side="left"))  # the pieces for s >= 0 only
-        curves.append(RegenCurve(a[start:].copy(), b[start:].copy(), at[start:].copy()))
+        a = _pieces(-np.sum(wp[up]), np.cumsum(sign * wp), start) + constant
+        b = _pieces(-np.sum(wq[up]), np.cumsum(sign * wq), start)
+        curves.append(RegenCurve(a, b, at[start:].copy()))
     return tuple(curves)
+
+
+def _pieces(first: float, crossed: np.ndarray, start: int) -> np.ndarray:
+    """[first, first − crossed[0], first − crossed[1], …][start:]: the value left of every
+    corner, then after each one crossed; only those from `start` on are made."""
+    tail = first - crossed[max(start - 1, 0):]
+    return np.concatenate(([first], tail)) if start == 0 else tail
+
+
+def stable_order(values: np.ndarray) -> np.ndarray:
+    """`np.argsort(values, kind="stable")`, through the unstable sort (3x quicker on an hour
+    of corners) when it is the same order: when no two values compare equal and none is NaN,
+    every order that sorts them is the stable one."""
+    order = np.argsort(values)
+    ordered = values[order]
+    if ordered.size and (np.isnan(ordered[-1]) or np.any(ordered[1:] == ordered[:-1])):
+        return np.argsort(values, kind="stable")
+    return order

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from app.engine.envelope import envelope
-from app.engine.power import regen_curve, regen_curves
+from app.engine.power import regen_curve, regen_curves, stable_order
 
 
 @pytest.mark.parametrize("seed", range(20))
@@ -36,6 +36,17 @@ def test_curves_of_parts_from_one_sort_are_each_parts_own(seed):
         alone = regen_curve(*(x if mask is None else x[mask] for x in (p, q, w)))
         for field in ("a", "b", "corners"):
             assert getattr(curve, field).tobytes() == getattr(alone, field).tobytes()
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_stable_order_is_the_stable_sort(seed):
+    rng = np.random.default_rng(80 + seed)
+    values = rng.normal(size=int(rng.integers(0, 400)))
+    if seed % 3 == 1:
+        values = np.round(values, 1)                  # ties
+    if seed % 3 == 2 and values.size > 3:
+        values[:3] = (np.nan, -0.0, 0.0)              # NaN sorts last; -0 and 0 are equal
+    assert np.array_equal(stable_order(values), np.argsort(values, kind="stable"))
 
 
 @pytest.mark.parametrize("seed", range(20))
