@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import gc
 import statistics
 import subprocess
 import sys
@@ -144,24 +145,47 @@ KEYS = (("question_mark", "help", "escape"), ("m", "efficiency mode", None),
         ("k", "cursor up", None))
 
 
-async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, float]:
-    """Median key → repainted screen for each of KEYS (wall and the process's CPU time: on a
-    shared machine the wall time is mostly waiting), and the floor: an unbound key (F12)
-    followed by the same full repaint."""
+class CollectorClock:
+    """CPU time spent in Python's cycle collector since `reset` (its collections of the whole
+    heap are a large share of a key on a 2,000-entry catalogue)."""
+
+    def __init__(self) -> None:
+        self.spent, self._start = 0.0, 0.0
+        gc.callbacks.append(self._tick)
+
+    def _tick(self, phase: str, _info: dict) -> None:
+        if phase == "start":
+            self._start = time.process_time()
+        else:
+            self.spent += time.process_time() - self._start
+
+    def reset(self) -> None:
+        self.spent = 0.0
+
+    def close(self) -> None:
+        gc.callbacks.remove(self._tick)
+
+
+async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, list, float]:
+    """Median key → repainted screen for each of KEYS (wall, the process's CPU time: on a
+    shared machine the wall time is mostly waiting, and the CPU time of that in the cycle
+    collector), and the floor: an unbound key (F12) followed by the same full repaint."""
     from app.tui.app import KaplaneApp
     from app.tui.screens.triage import TriageScreen
 
     app = KaplaneApp([cycle], catalog)
+    clock = CollectorClock()
 
-    async def timed(pilot, key: str) -> tuple[float, float]:
+    async def timed(pilot, key: str) -> tuple[float, float, float]:
+        clock.reset()
         t, c = time.perf_counter(), time.process_time()
         await pilot.press(key)
         await app.workers.wait_for_complete()
         await pilot.pause()
         app.screen._compositor.render_update(full=True)
-        return time.perf_counter() - t, time.process_time() - c
+        return time.perf_counter() - t, time.process_time() - c, clock.spent
 
-    times: dict[int, list[tuple[float, float]]] = {i: [] for i in range(len(KEYS))}
+    times: dict[int, list[tuple[float, float, float]]] = {i: [] for i in range(len(KEYS))}
     floor = []
     async with app.run_test(size=(160, 48)) as pilot:
         while not isinstance(app.screen, TriageScreen):
@@ -174,9 +198,9 @@ async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, 
                 if back:
                     await timed(pilot, back)
             floor.append((await timed(pilot, "f12"))[0])
-    return ([statistics.median(w for w, _ in times[i]) for i in range(len(KEYS))],
-            [statistics.median(c for _, c in times[i]) for i in range(len(KEYS))],
-            statistics.median(floor))
+    clock.close()
+    return (*([statistics.median(t[k] for t in times[i]) for i in range(len(KEYS))]
+              for k in range(3)), statistics.median(floor))
 
 
 def main() -> None:
@@ -195,13 +219,13 @@ def main() -> None:
     catalogs = (("paper catalogue", DEFAULT_CATALOG, 100), ("2,000 entries", big, 300))
     catalogs = catalogs[:1] if args.paper_only else catalogs
     for label, catalog, target in catalogs:
-        medians, cpu, floor = asyncio.run(key_times(cycle, catalog, args.runs))
+        medians, cpu, collector, floor = asyncio.run(key_times(cycle, catalog, args.runs))
         print(f"keys, {label} (target {target} ms; floor: unbound key + repaint "
               f"{floor * 1e3:.0f} ms):")
-        for (key, what, _), t, c in zip(KEYS, medians, cpu):
+        for (key, what, _), t, c, g in zip(KEYS, medians, cpu, collector):
             mark = "ok" if t * 1e3 <= target else "SLOW"
             print(f"  {key:<14} {what:<22} {t * 1e3:6.0f} ms  {mark:<4}  ×{t / floor:.1f} floor"
-                  f"  (CPU {c * 1e3:.0f} ms)")
+                  f"  (CPU {c * 1e3:.0f} ms, {g * 1e3:.0f} of it collecting cycles)")
     if args.keys_only:
         return
 
