@@ -51,12 +51,13 @@ def regen_curves(p: np.ndarray, q: np.ndarray, w: np.ndarray,
     index, corners = index[order], corners[order]
     del order
     wp_all, wq_all = (w * p)[index], (w * q)[index]  # in corner order, for each part to take
+    keeps = [None if part is None else part[index] for part in parts]
+    del index
     curves = []
-    for part in parts:
+    for part, keep in zip(parts, keeps):
         if part is None:
             at, wp, wq, zero = corners, wp_all, wq_all, ~moving
         else:
-            keep = part[index]
             at, wp, wq, zero = corners[keep], wp_all[keep], wq_all[keep], part & ~moving
         constant = float(np.sum(w[zero] * np.maximum(0.0, -p[zero])))
         up = wq > 0
