@@ -163,6 +163,7 @@ def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) ->
     variants = None if every_variant is None else every_variant.tolist()
     context = (tuple(names), tuple(a.name for a in sizing.axes), variants is None)
     reusable = _LAST_TRIAGE.get(context, {})
+    before = {row.pds: row.cells for row in reusable.values()}
     built: dict[tuple, Row] = {}
     inside = _ratios_inside_text(names)
     rows = []
@@ -181,7 +182,7 @@ def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) ->
                *[axis[7][p] for axis in per_axis])
         row = reusable.get(key)
         if row is None:
-            row = _triage_row(p, pds, per_axis, inside, every[p], variant, why)
+            row = _triage_row(p, pds, per_axis, inside, every[p], variant, why, before.get(p))
         built[key] = row
         rows.append(row)
     _LAST_TRIAGE.clear()
@@ -190,8 +191,10 @@ def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) ->
 
 
 def _triage_row(p: int, pds, per_axis, inside, every: bool, variant: bool | None,
-                why: str) -> Row:
-    """The triage row of PDS `p` from the per-axis lists of `triage_rows`."""
+                why: str, before: dict[str, Cell] | None = None) -> Row:
+    """The triage row of PDS `p` from the per-axis lists of `triage_rows`, with the cells equal
+    to those of its row `before` taken from it: a change of mode builds the cells it changes,
+    not 35,000 new ones that the cycle collector walks again and again (100 ms a key)."""
     cells: dict[str, Cell] = {"pds": Cell(pds.id, pds.id),
                               "name": Cell(pds.name, pds.name or "—")}
     for name, lo, hi, start, end, worst, served, _ in per_axis:
@@ -204,6 +207,8 @@ def _triage_row(p: int, pds, per_axis, inside, every: bool, variant: bool | None
     for field, attr in TRIAGE_FIELDS:
         cells[field] = raw_cell(pds.raw, field, getattr(pds, attr))
     cells["why"] = Cell(why, why or "—")
+    if before:
+        cells = {k: old if (old := before.get(k)) == c else c for k, c in cells.items()}
     return Row(pds.id, cells, p, None, bool(every))
 
 

@@ -55,3 +55,16 @@ def test_the_variants_figure_is_built_once_per_cycles_and_axis(study, make_cycle
             [s.key for p in want.panels for s in p.series]
         assert all(np.array_equal(a.y, b.y) for p, q in zip(got.panels, want.panels)
                    for a, b in zip(p.series, q.series))
+
+
+def test_a_mode_toggle_keeps_the_cells_it_does_not_change(study):
+    cycle, catalog = study
+    s = Session.open([cycle], catalog)
+    real = sheets.triage_rows(s.sizing(), False)
+    ideal = sheets.triage_rows(s.sizing(), True)
+    assert shown(ideal) == shown(fresh_rows(s.sizing(), True))
+    kept = {k for a, b in zip(real, ideal) for k in a.cells if a.cells[k] is b.cells[k]}
+    changed = {k for a, b in zip(real, ideal) for k in a.cells if a.cells[k] != b.cells[k]}
+    assert {"pds", "name", "tau_rated", "J_m"} <= kept and changed
+    assert all(a.cells[k] is b.cells[k] for a, b in zip(real, ideal) for k in a.cells
+               if a.cells[k] == b.cells[k])  # every equal cell is the old one, none a copy

@@ -36,14 +36,24 @@ MIN_ELASTIC = 6
 WIDTH_STEP = 2
 
 
-class CellText(Text):
-    """A cell's text, which Textual need not measure: every column is given its width (its
-    widest text, as Textual would find it), and Textual's DataTable measures each cell of each
-    new row through `console.options` unless the cell has no `__rich_measure__` (~17 µs a
-    cell: 150 ms for the 9,000 cells of a 500-row sheet)."""
+class CellText:
+    """A cell's text, style and justification, made a rich `Text` only when drawn (the table
+    draws the cells in view): one object a cell, not a `Text`'s three for the cycle collector
+    to walk. It has no `__rich_measure__`: every column is given its width (its widest text,
+    as Textual finds it), and Textual's DataTable measures each cell of each new row unless
+    it cannot (~17 µs a cell, 150 ms for the 9,000 cells of a 500-row sheet)."""
 
-    __slots__ = ()
-    __rich_measure__ = None
+    __slots__ = ("text", "style", "justify")
+
+    def __init__(self, text: str, style: str = "", justify: str = "left") -> None:
+        self.text, self.style, self.justify = text, style, justify
+
+    def __rich_console__(self, console, options):
+        return Text(self.text, style=self.style, justify=self.justify).__rich_console__(
+            console, options)
+
+    def __str__(self) -> str:
+        return self.text
 
 
 def _natural_width(header: str, key: str, rows: list[Row]) -> int:
@@ -228,7 +238,7 @@ class Sheet(DataTable):
         """The style of each cell class, with colour or without."""
         return MONO_STYLES if self.app.monochrome else KIND_STYLES
 
-    def _cell(self, cell, column: Column, styles: dict[str, str] | None = None) -> Text:
+    def _cell(self, cell, column: Column, styles: dict[str, str] | None = None) -> CellText:
         if cell is None:
             return CellText("")
         styles = styles or self._styles()
