@@ -56,8 +56,8 @@ class CycleStats:
 def _part(tau: np.ndarray, alpha: np.ndarray, omega: np.ndarray, w: np.ndarray, period: float,
           regen: RegenCurve, power: tuple[np.ndarray, np.ndarray] | None = None) -> PowerPart:
     """The sums of the samples given; `power` is (τ_l ω_l, α_l ω_l) of them when the caller has
-    it. The power products are made and dropped before the torque hull is built (an hour of
-    samples is 29 MB a column)."""
+    it, else they are made here and dropped before the torque hull is built (an hour of samples
+    is 29 MB a column)."""
     p, q = power if power is not None else (tau * omega, alpha * omega)
     power_hull = envelope(p, q)
     del p, q, power
