@@ -18,7 +18,7 @@ from textual.widgets import DataTable
 
 from app.tui.elide import elide_middle
 from app.tui.sheet_layout import SheetLayout
-from app.tui.sheets import Column, Row, sort_rows
+from app.tui.sheets import Cell, Column, Row, sort_rows
 
 #: Rows put in the table at once; sorting and filtering act on all rows, the table shows the
 #: first ones (a 2,000-entry catalogue still repaints fast).
@@ -124,6 +124,10 @@ class Sheet(DataTable):
         #: (key, header, width) of each column in the table: a show that changes none of them
         #: keeps the columns.
         self._heads: list[tuple[str, str, int]] = []
+        #: The table's cells by column key and `Cell`, and the fixed widths and styles they
+        #: were drawn with.
+        self._drawn: dict[str, dict[Cell | None, CellText]] = {}
+        self._drawn_as: tuple = ({}, {})
         self.rows_model: list[Row] = []
         self.all_rows: list[Row] = []
         #: (column key, descending) of the sorts asked for, the leading one last.
@@ -185,9 +189,7 @@ class Sheet(DataTable):
                     self.add_column(self._header(c), key=key, width=width)
                 self.fixed_columns = next((i for i, c in enumerate(columns) if not c.frozen),
                                           len(columns))
-            styles = self._styles()  # once, not per cell: a 500-row sheet has 9,000 cells
-            self.add_rows([[self._cell(r.cells.get(c.key), c, styles) for c in columns]
-                           for r in rows])
+            self.add_rows(self._table_cells())
         target = next((i for i, r in enumerate(rows) if r.key == keep), 0)
         if rows:
             self.move_cursor(row=target, column=min(col, len(columns) - 1), animate=False)
@@ -218,6 +220,25 @@ class Sheet(DataTable):
                 self.columns[key].width = width
             self.virtual_size = Size(sum(c.get_render_width(self) for c in self.columns.values()),
                                      self.virtual_size.height)
+
+    def _table_cells(self) -> list[list[CellText]]:
+        """The table's cells for the rows now, those of cells the table holds already (a sort
+        brings the same cells in another order) taken from it, when they are drawn alike."""
+        styles = self._styles()  # once, not per cell: a 500-row sheet has 9,000 cells
+        drawn = (self._widths, styles)
+        old = self._drawn if drawn == self._drawn_as else {}
+        made: dict[str, dict[Cell | None, CellText]] = {c.key: {} for c in self.columns_spec}
+        table = []
+        for r in self.rows_model:
+            line = []
+            for c in self.columns_spec:
+                cell, mine = r.cells.get(c.key), made[c.key]
+                text = mine.get(cell) or old.get(c.key, {}).get(cell) or self._cell(cell, c, styles)
+                mine[cell] = text
+                line.append(text)
+            table.append(line)
+        self._drawn, self._drawn_as = made, drawn
+        return table
 
     def _update_changed(self, old_rows: list[Row]) -> None:
         """Rewrite only the cells whose text or class changed (the same rows in the same order,
