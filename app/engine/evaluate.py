@@ -201,9 +201,28 @@ def _parts(stats: CycleStats, trs: TransmissionArrays, mode: EfficiencyMode):
     raise ValueError(f"unknown efficiency mode {mode!r}")
 
 
+#: Pieces of a curve from which `at_points` hands it the points in order (below, the bisection
+#: is short and reordering the points costs more than it saves).
+ORDERED_FROM = 64
+
+
+def at_points(curve, s: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
+    """`curve(s)` (an envelope or a regeneration curve, evaluated point by point) of a (P, T)
+    array `s` whose columns increase along the row order `rows`. When the rows are few and long
+    (many transmissions) and the curve has many pieces, the points are handed to it column by
+    column in that order, where each bisection starts from the one before, and put back."""
+    if rows is None or len(curve.a) < ORDERED_FROM or s.shape[0] > s.shape[1]:
+        return curve(s)
+    out = np.empty_like(s)
+    out[rows] = curve(s[rows].T.copy()).T
+    return out
+
+
 def reduced_torque_figures(stats: CycleStats, trs: TransmissionArrays, u: np.ndarray,
-                           mode: EfficiencyMode) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """RMS, peak and upper bound of c(t) τ_l + u α_l (u broadcast against the transmissions).
+                           mode: EfficiencyMode, rows: np.ndarray | None = None
+                           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """RMS, peak and upper bound of c(t) τ_l + u α_l (u broadcast against the transmissions;
+    `rows` as `at_points` takes it, for a (P, T) u).
 
     With u = i²(J_m + J_t) these are i_t times τ_m,rms, τ_m,peak, τ_m,ube (6); with u = i² J_t
     they are the gearbox torque τ̃_l (19*). Over a part, max |c τ + u α| = c E(u/c).
@@ -212,21 +231,23 @@ def reduced_torque_figures(stats: CycleStats, trs: TransmissionArrays, u: np.nda
     peak = tau_peak = 0.0
     for part, c in _parts(stats, trs, mode):
         sq = sq + part.tau_sq * c ** 2 + 2 * u * part.tau_alpha * c
-        peak = np.maximum(peak, c * part.hull(u / c))
+        peak = np.maximum(peak, c * at_points(part.hull, u / c, rows))
         tau_peak = np.maximum(tau_peak, part.tau_peak * c)
     return np.sqrt(np.maximum(sq, 0.0)), peak, tau_peak + u * stats.alpha_l_peak
 
 
 def power_figures(stats: CycleStats, trs: TransmissionArrays, u: np.ndarray,
-                  mode: EfficiencyMode) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                  mode: EfficiencyMode, rows: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """E5 at the motor shaft, τ_m ω_m = c τ_l ω_l + u α_l ω_l: the energy returned per cycle
     ∫ max(0, −τ_m ω_m) dt (J; the motor's own copper losses, not in the catalogue, are not
     deducted), the mean power and the peak power (W)."""
     regen = mean = peak = 0.0
     for part, c in _parts(stats, trs, mode):
-        regen = regen + c * part.regen(u / c)
+        s = u / c
+        regen = regen + c * at_points(part.regen, s, rows)
         mean = mean + c * part.tau_omega + u * part.alpha_omega
-        peak = np.maximum(peak, c * part.power_hull(u / c))
+        peak = np.maximum(peak, c * at_points(part.power_hull, s, rows))
     return regen, mean, peak
 
 
@@ -282,8 +303,9 @@ def evaluate_pairs(axis: AxisCycle, weights: np.ndarray, stats: CycleStats, pds:
     jm = pds.j_m[:, None]
     sqrt_jm = np.sqrt(jm)
     u = i ** 2 * (jm + tr.j_t[None, :])
-    rms_i, peak_i, ube_i = reduced_torque_figures(stats, tr, u, mode)
-    regen, mean_power, peak_power = power_figures(stats, tr, u, mode)
+    by_inertia = np.argsort(pds.j_m, kind="stable")  # u/c of every column rises along it
+    rms_i, peak_i, ube_i = reduced_torque_figures(stats, tr, u, mode, by_inertia)
+    regen, mean_power, peak_power = power_figures(stats, tr, u, mode, by_inertia)
     tau_m_rms, tau_m_peak, tau_m_ube = rms_i / i, peak_i / i, ube_i / i
     omega_m_peak = i * w * np.ones_like(jm)
     _, out_peak, _ = reduced_torque_figures(stats, tr, tr.ratio ** 2 * tr.j_t, mode)
