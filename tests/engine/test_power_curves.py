@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from app.engine.envelope import envelope
+from app.engine.evaluate import ORDERED_FROM, at_points
 from app.engine.power import regen_curve, regen_curves, stable_order
 
 
@@ -63,3 +64,15 @@ def test_envelope_is_the_maximum_over_the_points(seed):
     brute = np.max(np.abs(tau[None, :] + alpha[None, :] * s[:, None]), axis=1)
     np.testing.assert_allclose(env(s), brute, rtol=1e-12)
     assert len(env.a) <= n + 1
+
+
+def test_points_handed_over_in_order_give_the_same_values():
+    rng = np.random.default_rng(9)
+    p, q, w = rng.normal(size=2000), rng.normal(size=2000), rng.uniform(0, 1, 2000)
+    curve = regen_curve(p, q, w)
+    assert len(curve.a) >= ORDERED_FROM
+    inertia = rng.uniform(1e-5, 1e-3, 7)
+    s = (inertia[:, None] + rng.uniform(0, 1e-4, 60)) * rng.uniform(10, 400, 60)  # (P, T)
+    rows = np.argsort(inertia, kind="stable")
+    assert at_points(curve, s, rows).tobytes() == curve(s).tobytes()
+    assert at_points(curve, s.T.copy(), np.arange(60)).tobytes() == curve(s.T).tobytes()
