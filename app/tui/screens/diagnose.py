@@ -25,6 +25,7 @@ from app.tui.screens.dialogs import ErrorDialog
 from app.tui.widgets.footer import KeysFooter
 from app.tui.widgets.plot import PlotView
 from app.tui.widgets.titlebar import TitleBar
+from app.wording import axis_label
 
 if TYPE_CHECKING:  # heavy modules load when the screen computes, not when the app starts
     from app.diagnose.identify import AxisResult
@@ -123,7 +124,7 @@ def summary_lines(view: DiagnosisView, axis: str) -> list[str]:
     d = view.diagnosis
     a = d.axis(axis)
     r = a.result
-    lines = [f"axis {axis}: " + heading(d),
+    lines = [f"{axis_label(axis)}: " + heading(d),
              f"model            {figures_text(a.model_figures)}"]
     if r.added:
         lines.append(f"with {', '.join(f.effect for f in r.added):<11} {figures_text(r.figures)}")
