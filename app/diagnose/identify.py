@@ -264,13 +264,14 @@ def confirmed(problem: AxisProblem, terms: list[Term], selected: list[Term],
 
 def promising(problem: AxisProblem, terms: list[Term], base: Fit,
               kinds: Sequence[str]) -> list[str]:
-    """The `LATER_ROUND_FITS` kinds whose column (nonlinear parameters scanned) explains most of
-    `base`'s residual once its design is projected out."""
+    """The `LATER_ROUND_FITS` kinds whose column (nonlinear parameters scanned; for a lag, the
+    prediction's slope, its first-order column) explains most of `base`'s residual once its
+    design is projected out."""
     basis = orthonormal(design(base))
     quick = []
     for k in kinds:
         e = placements(problem, k)[0]
-        nl = problem.scan(terms, e, base) if (e.nonlinear or e.shift) else {}
+        nl = problem.scan(terms, e, base) if e.nonlinear else {}
         quick.append(-np.inf if nl is None else projection_gain(
             trial_column(problem, e, nl, base), basis, base.residual))
     return [kinds[i] for i in np.argsort(quick)[::-1][:LATER_ROUND_FITS]]
