@@ -111,7 +111,7 @@ _NESTED_ITEM = re.compile(r"^( *)[^\s#-][^:#\n]*:[ \t]*(?:#.*)?\n(?:[ \t]*(?:#.*
                           re.MULTILINE)
 
 
-def _round_trip(text: str):
+def round_trip(text: str):
     """A ruamel.yaml round-trip reader/writer laid out like `text` (indents read off it, quotes
     kept, no line re-wrapped)."""
     from ruamel.yaml import YAML
@@ -130,7 +130,7 @@ def rewrite(text: str, edits: Sequence["Edit"]) -> str:
     """`text` (a catalogue as written) with `edits` applied by ruamel.yaml's round trip: with no
     edit it comes back byte for byte; an edited value changes its own line, an added or removed
     entry or field only its own lines."""
-    rt = _round_trip(text)
+    rt = round_trip(text)
     doc = rt.load(text)
     for edit in edits:
         _apply_rt(doc, edit)

@@ -13,8 +13,7 @@ from pathlib import Path
 
 from app.model.catalog_edit import CatalogEditor, Edit
 from app.model.cycle import LoadCycle, load_cycle
-from app.tui.sheet_layout import (SheetLayout, layouts_document, read_layouts, study_file,
-                                  write_layout)
+from app.tui.sheet_layout import SheetLayout, read_layouts, study_file, write_layout
 
 MODES = ("power-flow", "paper")
 #: Engine results kept for recent (cycle, catalogue, mode) combinations: undo is instant.
@@ -75,11 +74,6 @@ class Session:
         self.layouts[name] = layout
         write_layout(self.layout_file, name, layout)
         return self.layout_file
-
-    def layouts_document(self, path: Path) -> dict:
-        """The study file's section of the sheets' layouts, when `path` is the file they are
-        kept in (so that another save of it keeps them); else {}."""
-        return layouts_document(self.layouts) if path == self.layout_file else {}
 
     # --- what is loaded -------------------------------------------------------------------
     @property

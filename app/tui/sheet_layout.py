@@ -107,23 +107,16 @@ def only_layouts(path: Path) -> bool:
     return isinstance(doc, dict) and set(doc) <= {SECTION}
 
 
-def layouts_document(layouts: Mapping[str, SheetLayout]) -> dict[str, Any]:
-    """The study file's section of these layouts ({} when none differs from the default)."""
-    section = {name: layout.document() for name, layout in sorted(layouts.items())
-               if layout.document()}
-    return {SECTION: section} if section else {}
-
-
 def write_layout(path: Path, name: str, layout: SheetLayout) -> None:
     """Put one sheet's layout in the study file (made when missing); everything else in the file
     stays as written. A file that is not a YAML mapping is refused, never overwritten."""
     from ruamel.yaml.comments import CommentedMap
 
-    from app.model.catalog_edit import _round_trip
+    from app.model.catalog_edit import round_trip
     from app.model.files import atomic_write, read_text
 
     text = read_text(path) if path.exists() else ""
-    rt = _round_trip(text)
+    rt = round_trip(text)
     try:
         doc = rt.load(text)
     except Exception as exc:  # noqa: BLE001 - ruamel's own errors: the file is not valid YAML

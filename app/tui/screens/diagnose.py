@@ -404,9 +404,9 @@ class DiagnoseScreen(StudyScreen):
         catalog = relative(s.editor.path, folder) if s.editor.path else s.catalog.name
         path = study_path(s.variant.path)
         try:
-            save_study(path, {**study_document(self.view.diagnosis, s.variant.path.name, catalog,
-                                               relative(self.trace_path, folder)),
-                              **s.layouts_document(path)})  # the sheets' columns stay
+            # the file's other sections (the sheets' columns) stay as they are
+            save_study(path, study_document(self.view.diagnosis, s.variant.path.name, catalog,
+                                            relative(self.trace_path, folder)))
         except OSError as exc:
             self.app.push_screen(ErrorDialog("Could not save the study",
                                              f"{exc.filename}: {exc.strerror}"))
