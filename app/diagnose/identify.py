@@ -18,8 +18,8 @@ from app.diagnose.linalg import orthonormal, projection_gain
 from app.diagnose.residuals import (ErrorFigures, StructureTest, describe, figures, phase_labels,
                                     phase_table, structure_test)
 from app.diagnose.selection import (MIN_GAIN, Beyond, Comparison, Placement, Trial, accept,
-                                    equivalents, evaluate, look_ahead, place, rivals,
-                                    trial_column)
+                                    equivalent_both_ways, equivalents, evaluate, look_ahead, place,
+                                    rivals, trial_column)
 
 #: Candidates fitted in full in each round after the first (the rest ranked by projection only).
 LATER_ROUND_FITS = 4
@@ -367,24 +367,21 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
         if same or close:
             group = [b, *same, *(i for i, _ in close if i not in same)]
             ids = tuple(trials[i].kind for i in group)
-            floor = MIN_GAIN * sigma ** 2 * active.n
-            # the best adds nothing worth naming beyond any rival that imitates it either
-            equivalent = all(beyond.gain_after(i, b) < floor for i, _ in close)
+            both_ways = equivalent_both_ways(active, b, [i for i, _ in close], beyond, sigma)
             if same:
                 evidence = (f"{' + '.join(trials[i].kind for i in same)} is the same model as "
                             f"{best.kind} on this trace")
-            elif equivalent:
+            elif both_ways:
                 evidence = (f"{', '.join(ids)} are the same model on this trace by the "
-                            "acceptance standard: none explains " f"{MIN_GAIN:g}σ² beyond "
-                            "another (" + "; ".join(f"{trials[i].kind}: {c.text()}"
-                                                   for i, c in close) + ")")
+                            f"acceptance standard: none explains {MIN_GAIN:g}σ² beyond another ("
+                            + "; ".join(f"{trials[i].kind}: {c.text()}" for i, c in close) + ")")
             else:
                 evidence = "; ".join(f"{trials[i].kind} is not worse by the acceptance standard "
                                      f"({c.text()})" for i, c in close)
             motions = "; or ".join(separating_motion(best.effect, trials[i].effect)
                                    for i in group[1:])
             ambiguous.append(Ambiguity(ids, motions, evidence, bool(same), best.kind,
-                                       equivalent))
+                                       both_ways))
             pool = [k for k in pool if k not in ids]
             # one of them explains it, whichever: keep the best in the working model (not among
             # the selected, never in the ladder) so that the others are judged on what is left

@@ -264,11 +264,16 @@ def equivalents(trials: Sequence[Trial], chosen: int, beyond: Beyond) -> list[in
     return []
 
 
+def naming_floor(problem: AxisProblem, sigma: float) -> float:
+    """The SSE drop worth naming: `MIN_GAIN` σ² per sample."""
+    return MIN_GAIN * sigma ** 2 * problem.n
+
+
 def rivals(problem: AxisProblem, trials: Sequence[Trial], chosen: int, beyond: Beyond,
            sigma: float) -> list[tuple[int, Comparison]]:
     """The accepted candidates that explain what the chosen one does (once it is in, they no
     longer lower the error by `MIN_GAIN`), each with how much worse its own fit is."""
-    floor = MIN_GAIN * sigma ** 2 * problem.n
+    floor = naming_floor(problem, sigma)
     best = trials[chosen]
     out = []
     for i, x in enumerate(trials):
@@ -277,3 +282,10 @@ def rivals(problem: AxisProblem, trials: Sequence[Trial], chosen: int, beyond: B
         if beyond.gain_after(chosen, i) < floor:
             out.append((i, compare(problem, best.fit, x.fit, sigma)))
     return out
+
+
+def equivalent_both_ways(problem: AxisProblem, chosen: int, others: Sequence[int], beyond: Beyond,
+               sigma: float) -> bool:
+    """Whether the chosen candidate explains less than `MIN_GAIN` beyond each of its rivals
+    either: they imitate each other both ways, and this trace cannot prefer one."""
+    return all(beyond.gain_after(i, chosen) < naming_floor(problem, sigma) for i in others)
