@@ -25,6 +25,15 @@
 #   - A peak-torque curve (torque_speed, E3): no table read prints the speed where the maximum
 #     torque starts to fall (Siemens 1FW6 torque motors print it as n_MAX,MMAX, but only the
 #     definition pages of that manual were found, not its data sheets), so no entry has one.
+#     Searched again (2026-12): the tables of every source above print, of the peak curve, only
+#     the maximum torque and the maximum speed (Kollmorgen AKM and AKM2G, Siemens 1FT2 and 1FT7,
+#     Rexroth MS2N, Beckhoff AM8000; as the same extraction holds them, the SEW CMP, Lenze MCS,
+#     B&R 8LS and Mitsubishi J5 tables too, SEW adding an Mpk per inverter at each speed class,
+#     not a speed where it falls). Siemens prints the corner as n_MAX,MMAX for 1FW6 torque motors and
+#     v_MAX,FMAX for 1FN3 linear motors (neither a motor here; no 1FW6 data sheet found). The
+#     D 32 graphs draw where Mmax falls, but only as a line (graph-read, not used). Beckhoff
+#     drives take a "max. motor speed with max. torque" (AX5000 P-0-0056) from the motor's
+#     electronic data sheet, which no document read prints.
 #   - peak_time_limit (the drive's I2t time): printed for no motor-drive pair read.
 #   - Gearboxes for the Kollmorgen, Rexroth and Beckhoff motors: no document read says which
 #     gearbox the maker offers with which motor; those motors get only the direct coupling.
