@@ -18,6 +18,7 @@ from textual.screen import Screen
 from textual.widgets import Static
 
 from app.model.errors import KaplaneError
+from app.tui import heap
 from app.tui.screens.base import StudyScreen
 from app.tui.screens.dialogs import ChoiceDialog, ConfirmDialog, ErrorDialog, InputDialog
 from app.tui.widgets.footer import KeysFooter
@@ -179,7 +180,7 @@ class KaplaneApp(App):
 
     def _variants_loaded(self, more) -> None:
         self.session.merge_variants(more, self.cycle_paths)
-        self.study_changed()
+        self._study_replaced()
 
     def _started(self, session) -> None:
         from app.tui.screens.triage import TriageScreen
@@ -187,6 +188,7 @@ class KaplaneApp(App):
         self.session = session
         self.switch_screen(TriageScreen())
         self._update_title()
+        self.call_after_refresh(heap.settle)
         if self.measured is None:
             return
         from app.model.measurement import recorded_pair
@@ -226,6 +228,12 @@ class KaplaneApp(App):
                     screen.refresh_study()
                 else:
                     screen.stale = True
+
+    def _study_replaced(self) -> None:
+        """Redraw a study whose cycles or catalogue were replaced or added to; once drawn, its
+        objects are frozen out of the full collections (`heap.settle`)."""
+        self.study_changed()
+        self.call_after_refresh(heap.settle)
 
     def every_variant(self):
         """(P,) whether each PDS serves every axis of every cycle variant (engine verdicts)."""
@@ -636,7 +644,7 @@ class KaplaneApp(App):
                 def answer(yes: bool | None) -> None:
                     if yes:
                         s.replace_catalog(value)
-                        self.study_changed()
+                        self._study_replaced()
                 self.push_screen(ConfirmDialog("The catalogue has unsaved edits. Discard them and "
                                                f"open {value.path}?"), answer)
                 return
@@ -646,7 +654,7 @@ class KaplaneApp(App):
         else:
             s.replace_cycles([value])
             self._read_layouts(s)
-        self.study_changed()
+        self._study_replaced()
         self.notify(f"Opened {value.path}")
 
     # --- export ---------------------------------------------------------------------------

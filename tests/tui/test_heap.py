@@ -1,0 +1,43 @@
+"""`heap.settle`: what is garbage when it runs is collected, not frozen with the rest; a frozen
+cycle dropped later is reclaimed by the next settle; reference counting frees frozen objects."""
+
+import gc
+import weakref
+
+from app.tui import heap
+
+
+class Node:
+    def __init__(self) -> None:
+        self.me = self  # a reference cycle: only the cycle collector frees it
+
+
+class Leaf:
+    """No cycle: freed by reference counting."""
+
+
+def test_settle_collects_first_then_freezes_the_survivors():
+    try:
+        garbage, kept = Node(), Node()
+        dead, frozen = weakref.ref(garbage), weakref.ref(kept)
+        del garbage
+        heap.settle()
+        assert dead() is None and gc.get_freeze_count() > 0
+        del kept
+        gc.collect()
+        assert frozen() is not None  # a frozen cycle outlives full collections …
+        heap.settle()
+        assert frozen() is None      # … until the next settle unfreezes and collects it
+    finally:
+        gc.unfreeze()
+
+
+def test_reference_counting_frees_a_frozen_object():
+    try:
+        leaf = Leaf()
+        ref = weakref.ref(leaf)
+        heap.settle()
+        del leaf
+        assert ref() is None
+    finally:
+        gc.unfreeze()
