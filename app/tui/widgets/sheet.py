@@ -8,7 +8,9 @@ cells that changed. Columns can be hidden (`H`) and narrowed or widened (`<`, `>
 
 from __future__ import annotations
 
-from rich.cells import cell_len
+from rich.cells import cell_len, set_cell_size
+from rich.segment import Segment
+from rich.style import Style
 from rich.text import Text
 from textual.binding import Binding
 from textual.coordinate import Coordinate
@@ -267,6 +269,44 @@ class Sheet(DataTable):
         text = cell.text if width is None else elide_middle(cell.text, width)
         return CellText(text, style=styles.get(cell.kind, ""),
                         justify="right" if column.numeric else "left")
+
+    def _render_cell(self, row_index: int, column_index: int, base_style: Style, width: int,
+                     cursor: bool = False, hover: bool = False):
+        """DataTable's rendering of a cell, made by hand for a one-line `CellText` (the pad, the
+        text justified in the column, the pad, styled as DataTable layers them) instead of through
+        Rich's layout of a padded renderable: 0.2 ms a cell, the 400 cells a repaint of the sheet
+        draws. The same segments (tested against DataTable's own rendering); headers, row labels
+        and anything else go the usual way."""
+        if row_index < 0 or column_index < 0:
+            return super()._render_cell(row_index, column_index, base_style, width, cursor, hover)
+        row_key = self._row_locations.get_key(row_index)
+        column_key = self._column_locations.get_key(column_index)
+        key = (row_key, column_key, base_style, cursor, hover, self._show_hover_cursor,
+               self._update_count, self._pseudo_class_state)
+        lines = self._cell_render_cache.get(key)
+        if lines is not None:
+            return lines
+        cell = self._data[row_key].get(column_key)
+        inner = width - 2 * self.cell_padding
+        if not isinstance(cell, CellText) or self.rows[row_key].height != 1 or inner < 1:
+            return super()._render_cell(row_index, column_index, base_style, width, cursor, hover)
+        component, post = self._get_styles_to_render_cell(
+            False, False, row_index < self.fixed_rows or column_index < self.fixed_columns,
+            hover, cursor, self.show_cursor, self._show_hover_cursor,
+            self.cursor_foreground_priority == "css", self.cursor_background_priority == "css")
+        pre = base_style + Style.from_meta({"row": row_index, "column": column_index}) + component
+        text, used = cell.text, cell_len(cell.text)
+        if used > inner:
+            text = set_cell_size(text, inner)
+        elif cell.justify == "right":
+            text = " " * (inner - used) + text
+        else:
+            text = text + " " * (inner - used)
+        pad = Segment(" " * self.cell_padding, pre + post)
+        style = pre + self.app.console.get_style(cell.style) + post if cell.style else pad.style
+        lines = [[pad, Segment(text, style), pad]]
+        self._cell_render_cache[key] = lines
+        return lines
 
     def move_to_key(self, key: str) -> bool:
         """Put the cursor on the row with this key (e.g. a point picked on the plot)."""
