@@ -144,6 +144,12 @@ class KaplaneApp(App):
     def on_mount(self) -> None:
         self.push_screen(StartScreen())
         self.load_study()
+        self._collector = heap.IdleCollector()
+        self._collector.start()
+        self.set_interval(heap.IDLE_TICK, self._collector.tick)
+
+    def on_unmount(self) -> None:
+        self._collector.stop()
 
     @work(thread=True, exclusive=True, group="load")
     def load_study(self) -> None:

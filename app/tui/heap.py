@@ -1,18 +1,33 @@
-"""The study's long-lived objects kept out of the cycle collector's full collections.
+"""The cycle collector kept off the keys: the study's long-lived objects frozen out of its full
+collections, and full collections run while the app is idle instead of inside a key.
 
 A full collection walks every tracked object: the modules, Textual, the session and its sheets,
-80,000-140,000 objects, 50-110 ms a collection on this machine, landing on every other key of a
-2,000-entry study. Once a study is on screen, `settle` collects what is garbage then and freezes
-the rest (`gc.freeze`): later full collections walk only what was made since. Reference counting
-still frees a frozen object; only a frozen object that later becomes part of unreachable cycles
-is never reclaimed (a screen or figure of that moment, replaced later): the next `settle`, when
-another study or catalogue is opened, unfreezes and collects those first, so at most one
-moment's worth of them is kept.
+80,000-140,000 objects, 50-110 ms on this machine, and CPython runs one every 70,000 net
+allocations or so: every other key of a 2,000-entry study. So:
+
+- once a study is on screen, `settle` collects what is garbage then and freezes the rest
+  (`gc.freeze`): full collections walk only what was made since. Reference counting still
+  frees a frozen object; only frozen objects that later become unreachable cycles stay, until
+  the next `settle` (another study, catalogue or variant opened) unfreezes and collects them:
+  at most one moment's worth.
+- `IdleCollector` raises CPython's third threshold (full collections after `FULL_EVERY` young
+  ones, not 10) and runs a full collection of the unfrozen objects when a tick of
+  `IDLE_TICK` seconds passed with the process nearly idle. Young collections run as before
+  and free most cycles; what reaches the old generation waits at most until the user pauses
+  (or `FULL_EVERY` young collections, ~100 keys, if they never do).
 """
 
 from __future__ import annotations
 
 import gc
+import time
+
+#: Young (generation 1) collections between automatic full ones (CPython's default: 10).
+FULL_EVERY = 1000
+#: Seconds between looks at whether the app is idle.
+IDLE_TICK = 1.0
+#: The share of a tick's wall time the process may have used on the CPU and count as idle.
+IDLE_SHARE = 0.05
 
 
 def settle() -> None:
@@ -20,3 +35,30 @@ def settle() -> None:
     gc.unfreeze()
     gc.collect()
     gc.freeze()
+
+
+class IdleCollector:
+    """Full collections while the app is idle: `start` when the app starts, `tick` every
+    `IDLE_TICK` seconds, `stop` (CPython's thresholds back) when it ends."""
+
+    def __init__(self) -> None:
+        self._thresholds = gc.get_threshold()
+        self._cpu = time.process_time()
+
+    def start(self) -> None:
+        young, middle, _ = self._thresholds
+        gc.set_threshold(young, middle, FULL_EVERY)
+        self._cpu = time.process_time()
+
+    def tick(self) -> bool:
+        """Collect if the last tick was idle and young collections promoted objects since the
+        last full one; whether it collected."""
+        busy = time.process_time() - self._cpu
+        collect = busy < IDLE_SHARE * IDLE_TICK and gc.get_count()[2] > 0
+        if collect:
+            gc.collect()
+        self._cpu = time.process_time()
+        return collect
+
+    def stop(self) -> None:
+        gc.set_threshold(*self._thresholds)

@@ -1,7 +1,9 @@
 """`heap.settle`: what is garbage when it runs is collected, not frozen with the rest; a frozen
-cycle dropped later is reclaimed by the next settle; reference counting frees frozen objects."""
+cycle dropped later is reclaimed by the next settle; reference counting frees frozen objects.
+`heap.IdleCollector`: full collections on an idle tick, not on a busy one; thresholds restored."""
 
 import gc
+import time
 import weakref
 
 from app.tui import heap
@@ -41,3 +43,24 @@ def test_reference_counting_frees_a_frozen_object():
         assert ref() is None
     finally:
         gc.unfreeze()
+
+
+def test_full_collections_wait_for_an_idle_tick():
+    collector = heap.IdleCollector()
+    before = gc.get_threshold()
+    collector.start()
+    try:
+        assert gc.get_threshold() == (before[0], before[1], heap.FULL_EVERY)
+        old = Node()
+        gc.collect(1)  # `old` reaches the oldest generation; one young collection counted
+        ref = weakref.ref(old)
+        del old
+        end = time.process_time() + 2 * heap.IDLE_SHARE * heap.IDLE_TICK
+        while time.process_time() < end:  # a busy tick: no collection
+            pass
+        assert not collector.tick() and ref() is not None
+        assert collector.tick() and ref() is None  # an idle one collects
+        assert not collector.tick()  # nothing promoted since
+    finally:
+        collector.stop()
+    assert gc.get_threshold() == before
