@@ -6,6 +6,7 @@ import argparse
 import json
 import math
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from app.commands.common import (add_study_arguments, add_trace_arguments, load_inputs,
@@ -66,9 +67,6 @@ def _added(items: list[str], axes: tuple[str, ...]) -> dict[str, list[str]]:
 
 def run(args: argparse.Namespace) -> int:
     from app.defaults import DEFAULT_CATALOG, DEFAULT_CYCLE
-    from app.diagnose.study import (diagnose, relative, resize_with_effects, save_study,
-                                    study_document, study_path)
-    from app.model.cycle import write_cycle
 
     if args.plot:
         from app.figures.render import output_format
@@ -82,8 +80,17 @@ def run(args: argparse.Namespace) -> int:
 
         out = args.write_corrected
         refuse_inputs((out, out.with_suffix(".yaml")), study_files(args), "--write-corrected")
-    cycle, catalog = load_inputs(args)
-    trace = trace_reading(args).load(args.measured)
+    reading = trace_reading(args)
+    # the trace is parsed (polars, without the GIL) while the diagnosis is imported and the
+    # cycle and catalogue load; a fault in those is still reported first
+    with ThreadPoolExecutor(1) as pool:
+        loading = pool.submit(reading.load, args.measured)
+        from app.diagnose.study import (diagnose, relative, resize_with_effects, save_study,
+                                        study_document, study_path)
+        from app.model.cycle import write_cycle
+
+        cycle, catalog = load_inputs(args)
+        trace = loading.result()
     added = _added(args.add, trace.axis_names)
     d = diagnose(cycle, catalog, args.pds, args.transmission, trace, added, args.efficiency_mode)
     resized = resize_with_effects(cycle, catalog, d, args.efficiency_mode)

@@ -14,7 +14,7 @@ import numpy as np
 from app.diagnose.effects import EFFECTS, Delay, Effect
 from app.diagnose.residuals import noise_level
 from app.diagnose.linalg import (apply, cross, inner, orthonormal, project, projection_gain,
-                                 solve_bounded)
+                                 solve_bounded, solve_bounded_many)
 from app.diagnose.signals import CycleSignals, Signals
 
 #: Reported uncertainties are this many standard uncertainties.
@@ -49,6 +49,17 @@ def columns(e: Effect, sig: Signals, nl: Mapping[str, float]) -> np.ndarray:
     key = (e.key, tuple(sorted(nl.items())))
     if key not in sig.cache:
         sig.cache[key] = e.columns(sig, nl)
+    return sig.cache[key]
+
+
+def kept_columns(e: Effect, sig: Signals, nl: Mapping[str, float]
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """The regressor's columns that are not zero on these signals, and which they are."""
+    key = ("kept", e.key, tuple(sorted(nl.items())))
+    if key not in sig.cache:
+        x = columns(e, sig, nl)
+        keep = np.any(x != 0.0, axis=0)
+        sig.cache[key] = (x if keep.all() else x[:, keep], keep)
     return sig.cache[key]
 
 
@@ -133,7 +144,9 @@ class AxisProblem:
         terms = self.tied(terms)
         d = next((nl["d"] for e, nl in terms if e.shift), 0.0)
         sig = self.signals(d)
-        z = self.y - sig.tau_model
+        if "misfit" not in sig.cache:
+            sig.cache["misfit"] = self.y - sig.tau_model
+        z = sig.cache["misfit"]
         cols, slices, kept, los, his = [], [], [], [], []
         start = 0
         for e, nl in terms:
@@ -141,16 +154,16 @@ class AxisProblem:
                 slices.append(slice(start, start))
                 kept.append(np.zeros(0, dtype=bool))
                 continue
-            x = columns(e, sig, nl)
+            x, keep = kept_columns(e, sig, nl)
             lo, hi = e.bounds(sig)
-            keep = np.any(x != 0.0, axis=0)
-            cols.append(x[:, keep])
+            cols.append(x)
             los.append(lo[keep])
             his.append(hi[keep])
             slices.append(slice(start, start + int(keep.sum())))
             kept.append(keep)
             start += int(keep.sum())
-        x = np.column_stack(cols) if cols else np.zeros((self.n, 0))
+        x = (cols[0] if len(cols) == 1 else np.column_stack(cols)) if cols else \
+            np.zeros((self.n, 0))
         lo = np.concatenate(los) if los else np.zeros(0)
         hi = np.concatenate(his) if his else np.zeros(0)
         q, heldout, gram = solve_with_folds(x, z, lo, hi,
@@ -438,11 +451,11 @@ def solve_with_folds(x: np.ndarray, z: np.ndarray, lo: np.ndarray, hi: np.ndarra
     g, b = gram / outer, sum(c for _, c, _ in grams) / scale
     lo_s, hi_s = lo * scale, hi * scale
     q = solve_bounded(g, b, lo_s, hi_s)
-    heldout = np.empty(len(folds))
-    for i, (gf, bf, cf) in enumerate(grams):
-        gf, bf = gf / outer, bf / scale
-        qf = solve_bounded(g - gf, b - bf, lo_s, hi_s)
-        heldout[i] = cf - 2 * qf @ bf + qf @ gf @ qf
+    gf = np.array([a for a, _, _ in grams]) / outer
+    bf = np.array([c for _, c, _ in grams]) / scale
+    cf = np.array([c for _, _, c in grams])
+    qf = solve_bounded_many(g - gf, b - bf, lo_s, hi_s)
+    heldout = cf - 2 * np.einsum("kj,kj->k", qf, bf) + np.einsum("kj,kjl,kl->k", qf, gf, qf)
     return q / scale, heldout, gram
 
 

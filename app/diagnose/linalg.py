@@ -64,13 +64,36 @@ def projection_gain(c: np.ndarray, basis: np.ndarray, residual: np.ndarray) -> f
     return float(v @ np.linalg.pinv(gram, rcond=1e-10, hermitian=True) @ v)
 
 
+def regularised(g: np.ndarray) -> np.ndarray:
+    """G with a ridge of 1e-12 of its trace (each of a stack of them): a singular Gram matrix
+    (two columns the same on this trace) still solves."""
+    p = g.shape[-1]
+    trace = np.maximum(np.trace(g, axis1=-2, axis2=-1), 1e-300)
+    return g + 1e-12 * np.asarray(trace)[..., None, None] * np.eye(p)
+
+
+def solve_bounded_many(gs: np.ndarray, bs: np.ndarray, lo: np.ndarray,
+                       hi: np.ndarray) -> np.ndarray:
+    """`solve_bounded` of each of a stack of problems (k × p × p, k × p): the unconstrained
+    solutions in one batched solve, the active-set method only for those out of bounds."""
+    if bs.shape[-1] == 0:
+        return np.zeros(bs.shape)
+    q = np.linalg.solve(regularised(gs), bs[..., None])[..., 0]
+    if bs.shape[-1] == 1:  # a convex parabola's minimum on an interval: the clipped vertex
+        return np.clip(q, lo, hi)
+    out = np.flatnonzero(np.any((q < lo) | (q > hi), axis=1))
+    for i in out:
+        q[i] = solve_bounded(gs[i], bs[i], lo, hi)
+    return q
+
+
 def solve_bounded(g: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """min qᵀGq − 2bᵀq on lo ≤ q ≤ hi (columns pre-scaled): the unconstrained solution when it is
     admissible, else an active-set method (free variables solved, fixed ones freed by KKT)."""
     p = b.size
     if p == 0:
         return np.zeros(0)
-    g = g + 1e-12 * max(float(np.trace(g)), 1e-300) * np.eye(p)
+    g = regularised(g)
     q = np.linalg.solve(g, b)
     if np.all(q >= lo) and np.all(q <= hi):
         return q

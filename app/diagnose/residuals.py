@@ -77,8 +77,13 @@ def noise_level(y: np.ndarray, u: np.ndarray, period: float) -> float:
     s = u - k * period
     dt = float(np.median(np.diff(u)))
     diffs, weights, mixes = [], [], []
-    for kk in np.unique(k)[:-1]:
-        here, there = k == kk, k == kk + 1
+    # a trace's times increase: each period is a run of samples
+    starts = np.concatenate(([0], np.flatnonzero(np.diff(k)) + 1))
+    kinds, ends = k[starts], np.append(starts[1:], k.size)
+    for p in range(kinds.size - 1):
+        if kinds[p + 1] != kinds[p] + 1:
+            continue
+        here, there = slice(starts[p], ends[p]), slice(starts[p + 1], ends[p + 1])
         sn, yn = s[there], y[there]
         if sn.size < 2:
             continue

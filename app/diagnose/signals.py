@@ -116,7 +116,6 @@ class CycleSignals:
            theta_measured: np.ndarray | None = None) -> Signals:
         """The signals at cycle times `u`; the motor angle is the measured one when given."""
         u = np.asarray(u, dtype=float)
-        j, j1, w = self.grid.weights(u)
         read = self.grid.reader(u)
 
         if theta_measured is None:

@@ -137,8 +137,9 @@ def diagnose(cycle: LoadCycle, catalog: Catalog, pds_id: str, tr_id: str, trace:
                              profile(u, grid.period, m.tau_m, result.prediction),
                              profile(u, grid.period, m.tau_m, sig.tau_model), result)
 
-    # axes are independent, and numpy releases the GIL in its loops: one thread per core
-    workers = min(len(sources), os.cpu_count() or 1)
+    # axes are independent, and numpy releases the GIL in its loops: one thread per axis (three
+    # axes on two cores finish together, where two threads would leave the third alone)
+    workers = len(sources) if (os.cpu_count() or 1) > 1 else 1
     if workers > 1:
         with ThreadPoolExecutor(workers) as pool:
             axes = tuple(pool.map(one, sources))

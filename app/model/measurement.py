@@ -34,6 +34,9 @@ PERIOD_TOLERANCE = 0.05
 #: Largest RMS speed mismatch left after alignment, as a share of the model speed's RMS: a trace
 #: of this cycle is far below (noise and tracking error), one of another motion is not.
 SPEED_MISMATCH = 0.5
+#: The alignment's Gauss-Newton settles on about this many samples, then takes one step on all
+#: of them (from that close, a step lands on the optimum to its square).
+ALIGN_SAMPLES = 100_000
 #: The header line `kaplane synth` writes: `# kaplane synth: cycle NAME, PDS + TRANSMISSION, …`.
 SYNTH_HEADER = re.compile(r"#\s*kaplane synth: cycle .*, (?P<pds>[^,]+?) \+ (?P<tr>[^,]+?), "
                           r"\d+ periods at ")
@@ -232,7 +235,9 @@ class PeriodicGrid:
         """Indices and weight for linear interpolation at cycle times `u` (any real, wrapped)."""
         n = self.x.size
         if self.uniform:
-            pos = np.mod(u, self.period) * (n / self.period)
+            s = np.fmod(u, self.period)  # np.mod's values, in half its time
+            s[s < 0] += self.period
+            pos = s * (n / self.period)
             j = np.minimum(pos.astype(np.int64), n - 1)
             w = pos - j
         else:
@@ -258,15 +263,17 @@ class PeriodicGrid:
         n = self.x.size
         if not self.uniform or n < 4:
             return lambda v: None if v is None else v[j] * (1.0 - w) + v[j1] * w
-        jm, j2 = (j - 1) % n, (j1 + 1) % n
-        w2, w3 = w * w, w * w * w
-        cm, c0 = -0.5 * w + w2 - 0.5 * w3, 1.0 - 2.5 * w2 + 1.5 * w3
-        c1, c2 = 0.5 * w + 2.0 * w2 - 1.5 * w3, -0.5 * w2 + 0.5 * w3
 
         def read(v: np.ndarray | None) -> np.ndarray | None:
             if v is None:
                 return None
-            return np.where(v[j] == v[j1], v[j], cm * v[jm] + c0 * v[j] + c1 * v[j1] + c2 * v[j2])
+            # the cubic of each interval in powers of w, read by Horner's rule: four gathers
+            vm, v1, v2 = np.roll(v, 1), np.roll(v, -1), np.roll(v, -2)
+            rest = v == v1
+            c1 = np.where(rest, 0.0, 0.5 * (v1 - vm))
+            c2 = np.where(rest, 0.0, vm - 2.5 * v + 2.0 * v1 - 0.5 * v2)
+            c3 = np.where(rest, 0.0, 1.5 * (v - v1) + 0.5 * (v2 - vm))
+            return ((c3[j] * w + c2[j]) * w + c1[j]) * w + v[j]
 
         return read
 
@@ -323,40 +330,59 @@ def align_trace(t: np.ndarray, measured: Mapping[str, np.ndarray], grid: Periodi
     frac = 0.5 * (c0 - c2) / den if den < 0 else 0.0
     offset = start = float(t[0] + (j + frac) * period / m)
     t_period = period
-    for _ in range(iterations):
-        rows, rhs = [], []
-        read = grid.reader((t - offset) * (period / t_period))
-        for n in names:
-            r = (measured[n] - read(grid.open(omega_model[n]))) / scale[n]
-            a = read(grid.open(alpha_model[n])) / scale[n]
-            rows.append(np.column_stack((a * period / t_period,
-                                         a * (t - offset) * period / t_period ** 2)))
-            rhs.append(r)
-        jac, res = np.vstack(rows), np.concatenate(rhs)
-        try:
-            step = np.linalg.solve(np.einsum("ij,ik->jk", jac, jac),
-                                   -np.einsum("ij,i->j", jac, res))
-        except np.linalg.LinAlgError:  # a speed that never changes pins neither offset nor period
-            break
-        offset += float(step[0])
-        t_period += float(step[1])
-        if not (abs(offset - start) <= period and abs(t_period / period - 1) <= PERIOD_TOLERANCE):
-            raise KaplaneError(origin, "alignment", "a recording of the cycle: its period within "
-                               f"{PERIOD_TOLERANCE:.0%} of {period:g} s and its start within one "
-                               "period of the speeds' best match",
-                               f"period {t_period:.4g} s, start {offset:.4g} s")
-        if abs(step[0]) < 1e-9 * period and abs(step[1]) < 1e-12 * period:
-            break
+    # Gauss-Newton on every `stride`-th sample until it settles, then on every sample
+    stride = t.size // ALIGN_SAMPLES
+    passes = [(slice(None), iterations)] if stride < 2 else \
+        [(slice(None, None, stride), iterations), (slice(None), 1)]
+    for rows, most in passes:
+        ts, ms = t[rows], {n: measured[n][rows] for n in names}
+        for _ in range(most):
+            step = _alignment_step(ts, ms, grid, omega_model, alpha_model, scale, offset,
+                                   t_period)
+            if step is None:  # a speed that never changes pins neither offset nor period
+                break
+            offset += float(step[0])
+            t_period += float(step[1])
+            if not (abs(offset - start) <= period
+                    and abs(t_period / period - 1) <= PERIOD_TOLERANCE):
+                raise KaplaneError(origin, "alignment", "a recording of the cycle: its period "
+                                   f"within {PERIOD_TOLERANCE:.0%} of {period:g} s and its start "
+                                   "within one period of the speeds' best match",
+                                   f"period {t_period:.4g} s, start {offset:.4g} s")
+            if abs(step[0]) < 1e-9 * period and abs(step[1]) < 1e-12 * period:
+                break
     u = (t - offset) * (period / t_period)
-    rms = {n: float(np.sqrt(np.mean((measured[n] - grid.interp(omega_model[n], u)) ** 2)))
-           for n in names}
+    model = {n: grid.interp(omega_model[n], u) for n in names}
+    rms = {n: float(np.sqrt(np.mean((measured[n] - model[n]) ** 2))) for n in names}
     for n in names:
-        model_rms = float(np.sqrt(np.mean(grid.interp(omega_model[n], u) ** 2)))
+        model_rms = float(np.sqrt(np.mean(model[n] ** 2)))
         if not rms[n] <= SPEED_MISMATCH * model_rms:
             raise KaplaneError(origin, f"column {n}.omega_m", "a speed that follows the cycle's "
                                f"once aligned (RMS mismatch at most {SPEED_MISMATCH:.0%} of the "
                                f"model's {model_rms:.4g} rad/s)", f"{rms[n]:.4g} rad/s")
     return Alignment(offset, t_period, period, rms)
+
+
+def _alignment_step(t: np.ndarray, measured: Mapping[str, np.ndarray], grid: PeriodicGrid,
+                    omega_model: Mapping[str, np.ndarray], alpha_model: Mapping[str, np.ndarray],
+                    scale: Mapping[str, float], offset: float,
+                    t_period: float) -> np.ndarray | None:
+    """One Gauss-Newton step (offset, period) matching the measured speeds to the model's at
+    these samples; None when the normal equations are singular."""
+    period = grid.period
+    rows, rhs = [], []
+    read = grid.reader((t - offset) * (period / t_period))
+    for n in measured:
+        r = (measured[n] - read(grid.open(omega_model[n]))) / scale[n]
+        a = read(grid.open(alpha_model[n])) / scale[n]
+        rows.append(np.column_stack((a * period / t_period,
+                                     a * (t - offset) * period / t_period ** 2)))
+        rhs.append(r)
+    jac, res = np.vstack(rows), np.concatenate(rhs)
+    try:
+        return np.linalg.solve(np.einsum("ij,ik->jk", jac, jac), -np.einsum("ij,i->j", jac, res))
+    except np.linalg.LinAlgError:
+        return None
 
 
 def trace_columns(trace: MeasuredTrace) -> dict[str, np.ndarray]:

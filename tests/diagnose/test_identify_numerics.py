@@ -11,7 +11,8 @@ from scipy.linalg import subspace_angles
 from scipy.optimize import lsq_linear
 from scipy.signal import lfilter
 
-from app.diagnose.fitting import correlation_length, folds_of, robust_covariance
+from app.diagnose.fitting import (correlation_length, folds_of, robust_covariance,
+                                  solve_with_folds)
 from app.diagnose.linalg import orthonormal, solve_bounded
 from app.diagnose.residuals import PHASES, noise_level, phase_labels, structure_test
 from app.diagnose.signals import CycleSignals
@@ -30,6 +31,27 @@ def test_bounded_solution_equals_scipy():
         got = solve_bounded(a.T @ a, a.T @ y, lo, hi)
         want = lsq_linear(a, y, bounds=(lo, hi), method="bvls", tol=1e-12).x
         np.testing.assert_allclose(got, want, atol=1e-7)
+
+
+@pytest.mark.parametrize("p", [1, 3])
+def test_held_out_errors_equal_a_refit_without_each_fold(p):
+    # the folds' bounded fits come from the Gram matrices less each fold's (batched): against
+    # scipy's bounded least squares on the data without that fold, with bounds that bind
+    rng = np.random.default_rng(4)
+    n = 3000
+    x = rng.normal(size=(n, p))
+    z = x @ np.linspace(1.0, -1.5, p) + rng.normal(size=n)
+    folds = [slice(i, i + 300) for i in range(0, n, 300)]
+    for lo, hi in ((np.full(p, -np.inf), np.full(p, np.inf)),
+                   (np.full(p, 0.0), np.full(p, 0.5)), (np.full(p, 1.2), np.full(p, 2.0))):
+        _, heldout, _ = solve_with_folds(x, z, lo, hi, folds)
+        want = []
+        for f in folds:
+            rest = np.ones(n, dtype=bool)
+            rest[f] = False
+            q = lsq_linear(x[rest], z[rest], bounds=(lo, hi), method="bvls", tol=1e-13).x
+            want.append(np.sum((z[f] - x[f] @ q) ** 2))
+        np.testing.assert_allclose(heldout, want, rtol=1e-9)
 
 
 @pytest.mark.parametrize("rho", [0.0, 0.8])
