@@ -21,7 +21,7 @@ from typing import ClassVar, Mapping, Sequence
 
 import numpy as np
 
-from app.diagnose.signals import CycleSignals, Signals, read_uniform
+from app.diagnose.signals import CycleSignals, Signals, hann, read_uniform
 
 #: The sign of the speed is smoothed over this share of the peak speed where the effect itself
 #: has no smoothing speed (Stribeck friction), and by default in the synthesiser.
@@ -611,9 +611,8 @@ class Compliance(Effect):
                 "zeta": (self.zetas[0], self.zetas[-1])}
 
     def nl_grid(self, sig, residual):
-        dt = float(np.median(np.diff(sig.t)))
-        spectrum = np.abs(np.fft.rfft(residual * np.hanning(residual.size)))
-        freq = np.fft.rfftfreq(residual.size, dt)
+        spectrum = np.abs(np.fft.rfft(residual * hann(residual.size)))
+        freq = np.fft.rfftfreq(residual.size, sig.step)
         f_lo, f_hi = self.nl_bounds(sig)["f_r"]
         keep = (freq > f_lo) & (freq < f_hi)
         if not np.any(keep):

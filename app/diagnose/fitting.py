@@ -180,8 +180,7 @@ class AxisProblem:
                 jac.append(self._derivative(terms, q, slices, kept, ti, name, sig, x)[:, None])
                 nl_index.append((ti, name))
         corr = correlation_length(residual)
-        cov_full = robust_covariance(np.column_stack(jac), residual, corr,
-                                     gram if len(jac) == 1 else None)
+        cov_full = robust_covariance(jac, residual, corr, gram)
         p = x.shape[1]
         nl_sd: list[dict[str, float]] = [{} for _ in terms]
         for k, (ti, name) in enumerate(nl_index):
@@ -473,19 +472,28 @@ def correlation_length(r: np.ndarray) -> int:
     return lag
 
 
-def robust_covariance(jac: np.ndarray, residual: np.ndarray, corr_length: int,
+def robust_covariance(blocks: Sequence[np.ndarray], residual: np.ndarray, corr_length: int,
                       gram: np.ndarray | None = None) -> np.ndarray:
     """Sandwich covariance A⁻¹ (Σ_b g_b g_bᵀ) A⁻¹ over contiguous blocks a few correlation lengths
-    long (batch means), so correlated residuals widen the uncertainty as they should; `gram` is
-    A = jacᵀjac when the caller has it."""
-    n, p = jac.shape
+    long (batch means), so correlated residuals widen the uncertainty as they should; the
+    Jacobian comes as blocks of columns side by side (never copied into one), `gram` is the
+    first block's Gram matrix when the caller has it."""
+    n = residual.size
+    widths = [b.shape[1] for b in blocks]
+    p = sum(widths)
     if p == 0:
         return np.zeros((0, 0))
     length = max(4 * corr_length, 16)
     nb = max(n // length, 2)
-    edges = np.linspace(0, n, nb + 1).astype(int)
-    g = np.add.reduceat(jac * residual[:, None], edges[:-1], axis=0)
-    a = cross(jac, jac) if gram is None else gram
+    edges = np.linspace(0, n, nb + 1).astype(int)[:-1]
+    g = np.column_stack([np.add.reduceat(b * residual[:, None], edges, axis=0) for b in blocks])
+    a = np.empty((p, p))
+    starts = np.cumsum([0, *widths])
+    for i, bi in enumerate(blocks):
+        for j in range(i, len(blocks)):
+            block = gram if i == j == 0 and gram is not None else cross(bi, blocks[j])
+            a[starts[i]:starts[i + 1], starts[j]:starts[j + 1]] = block
+            a[starts[j]:starts[j + 1], starts[i]:starts[i + 1]] = block.T
     scale = np.sqrt(np.diag(a) / n)
     scale = np.where(scale > 0, scale, 1.0)
     outer = np.outer(scale, scale)

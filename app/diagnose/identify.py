@@ -424,7 +424,8 @@ def identify_axis(problem: AxisProblem, axis: str, added: Sequence[str] = (),
     where = describe(axis, phase_table(work.residual, phase_labels(problem.source, work.sig),
                                        work.sig.omega_m), work.residual, work.sig) \
         if unexplained else ""
-    now = structure_test(current.residual, problem.u, problem.source.grid.period, sigma)
+    now = final if np.array_equal(work.residual, current.residual) else \
+        structure_test(current.residual, problem.u, problem.source.grid.period, sigma)
     summary = describe(axis, phase_table(current.residual,
                                          phase_labels(problem.source, current.sig),
                                          current.sig.omega_m), current.residual, current.sig)

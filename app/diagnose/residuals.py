@@ -11,7 +11,7 @@ import numpy as np
 from scipy.special import chdtrc
 
 from app.diagnose.linalg import correlation, inner
-from app.diagnose.signals import CycleSignals, Signals
+from app.diagnose.signals import CycleSignals, Signals, hann
 from app.wording import axis_label
 
 #: A residual is structured when its repeatable part is significant (p below this) …
@@ -258,9 +258,8 @@ def describe(axis: str, rows: Sequence[PhaseRow], residual: np.ndarray, sig: Sig
             ("follows the speed", sig.omega_m[moving])))
         if corr > 0.5:
             traits.append(label)
-    dt = float(np.median(np.diff(sig.t)))
-    spec = np.abs(np.fft.rfft((residual - residual.mean()) * np.hanning(residual.size)))
-    freq = np.fft.rfftfreq(residual.size, dt)
+    spec = np.abs(np.fft.rfft((residual - residual.mean()) * hann(residual.size)))
+    freq = np.fft.rfftfreq(residual.size, sig.step)
     keep = freq > 4.0 / sig.source.grid.period
     if keep.any():
         peak = int(np.argmax(np.where(keep, spec, 0.0)))

@@ -8,6 +8,7 @@ c(t) of the pair's power flow, E2, through which every load-side torque reaches 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 
 import numpy as np
 
@@ -38,8 +39,15 @@ class Signals:
     cache: dict = field(default_factory=dict, compare=False, repr=False)
 
     @property
+    def step(self) -> float:
+        """The median sample step of the trace (s), taken once."""
+        if "step" not in self.cache:
+            self.cache["step"] = float(np.median(np.diff(self.t))) if self.t.size > 1 else 1.0
+        return self.cache["step"]
+
+    @property
     def sample_rate(self) -> float:
-        return float(1.0 / np.median(np.diff(self.t))) if self.t.size > 1 else 1.0
+        return 1.0 / self.step
 
     def at_load(self, torque: np.ndarray) -> np.ndarray:
         """What a torque acting at the load shaft adds at the motor: c(t) τ / i (eq. 20, E2)."""
@@ -153,6 +161,14 @@ class CycleSignals:
             g = wr ** 2 / (wr ** 2 - w ** 2 + 2j * zeta * wr * w)
             self._filtered[key] = np.fft.irfft(spectrum * (g - 1.0), n=m)
         return self._filtered[key]
+
+
+@lru_cache(maxsize=2)
+def hann(n: int) -> np.ndarray:
+    """`np.hanning(n)`, kept (read only): a long trace's residual spectra are taken often."""
+    window = np.hanning(n)
+    window.flags.writeable = False
+    return window
 
 
 def read_uniform(values: np.ndarray, sig: Signals) -> np.ndarray:

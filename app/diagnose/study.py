@@ -134,8 +134,8 @@ def diagnose(cycle: LoadCycle, catalog: Catalog, pds_id: str, tr_id: str, trace:
         return AxisDiagnosis(name, trace.t, u, m.tau_m, sig.tau_model,
                              figures(m.tau_m, m.tau_m - sig.tau_model),
                              phase_table(result.residual, labels, sig.omega_m),
-                             profile(u, grid.period, m.tau_m, result.prediction),
-                             profile(u, grid.period, m.tau_m, sig.tau_model), result)
+                             *profiles(u, grid.period, m.tau_m,
+                                       (result.prediction, sig.tau_model)), result)
 
     # axes are independent, and numpy releases the GIL in its loops: one thread per axis (three
     # axes on two cores finish together, where two threads would leave the third alone)
@@ -148,8 +148,10 @@ def diagnose(cycle: LoadCycle, catalog: Catalog, pds_id: str, tr_id: str, trace:
     return Diagnosis(cycle.name, pds.id, tr.id, mode, alignment, axes)
 
 
-def profile(u: np.ndarray, period: float, measured: np.ndarray, prediction: np.ndarray) -> Profile:
-    """Per-phase-bin mean and spread (standard deviation) over the periods of the trace."""
+def profiles(u: np.ndarray, period: float, measured: np.ndarray,
+             predictions: Sequence[np.ndarray]) -> list[Profile]:
+    """Per-phase-bin mean and spread (standard deviation) over the periods of the trace, of the
+    measurement and of its residual against each prediction."""
     m = PROFILE_BINS
     bins = np.minimum((np.mod(u, period) / period * m).astype(int), m - 1)
     counts = np.maximum(np.bincount(bins, minlength=m), 1)
@@ -160,9 +162,13 @@ def profile(u: np.ndarray, period: float, measured: np.ndarray, prediction: np.n
         return mean, np.sqrt(var)
 
     mm, ms = mean_sd(measured)
-    rm, rs = mean_sd(measured - prediction)
-    pm, _ = mean_sd(prediction)
-    return Profile((np.arange(m) + 0.5) * period / m, mm, ms, pm, rm, rs)
+    centres = (np.arange(m) + 0.5) * period / m
+    out = []
+    for prediction in predictions:
+        rm, rs = mean_sd(measured - prediction)
+        pm = np.bincount(bins, weights=prediction, minlength=m) / counts
+        out.append(Profile(centres, mm, ms, pm, rm, rs))
+    return out
 
 
 def corrected_cycle(cycle: LoadCycle, transmission: Transmission, pds: Pds, diagnosis: Diagnosis,

@@ -60,9 +60,26 @@ def test_block_covariance_allows_for_correlated_residuals(rho):
     n, sigma = 200_000, 1.0
     rng = np.random.default_rng(2)
     e = lfilter([np.sqrt(1 - rho ** 2)], [1, -rho], rng.normal(0, sigma, n))
-    cov = robust_covariance(np.ones((n, 1)), e - e.mean(), correlation_length(e))
+    cov = robust_covariance([np.ones((n, 1))], e - e.mean(), correlation_length(e))
     expected = sigma ** 2 / n * (1 + rho) / (1 - rho)
     assert cov[0, 0] == pytest.approx(expected, rel=0.2)
+
+
+def test_block_covariance_of_column_blocks_is_the_sandwich_of_the_whole_jacobian():
+    # the Jacobian in blocks (design, then one derivative column each), the design's Gram
+    # matrix given: the batch-means sandwich written out on the stacked matrix
+    rng = np.random.default_rng(5)
+    n = 4000
+    blocks = [rng.normal(size=(n, 2)), rng.normal(size=(n, 1)), rng.normal(size=(n, 1))]
+    r = rng.normal(size=n)
+    jac = np.hstack(blocks)
+    edges = np.linspace(0, n, n // 16 + 1).astype(int)
+    g = np.array([jac[a:b].T @ r[a:b] for a, b in zip(edges[:-1], edges[1:])])
+    a_inv = np.linalg.inv(jac.T @ jac)
+    nb = edges.size - 1
+    want = a_inv @ g.T @ g @ a_inv * nb / (nb - 1)
+    for gram in (None, blocks[0].T @ blocks[0]):
+        np.testing.assert_allclose(robust_covariance(blocks, r, 1, gram), want, rtol=1e-9)
 
 
 def test_spanned_share_is_the_squared_cosine_of_the_largest_principal_angle():
