@@ -10,7 +10,7 @@ import sys
 
 from app.commands.common import add_study_arguments, load_inputs
 from app.engine.export import SORTS
-from app.engine.study import size_study
+from app.engine.study import axis_makers
 from app.model.errors import KaplaneError
 
 SORT_HELP = ("order of the pairs within the feasible and the infeasible ones: margin = worst "
@@ -58,16 +58,20 @@ def run(args: argparse.Namespace) -> int:
                            f"--format {args.format} as well")
     output = "json" if args.json else args.format or "text"
     cycle, catalog = load_inputs(args)
-    sizing = size_study(cycle, catalog, args.efficiency_mode, only=args.ideal)
-    names = [a.name for a in sizing.axes]
+    names = cycle.axis_names
     for name in args.axis or ():
         if name not in names:
             raise KaplaneError("--axis", None, "one of " + ", ".join(names), f'"{name}"')
-    axes = [a for a in sizing.axes if not args.axis or a.name in args.axis]
+    # each axis sized when its output is written and let go before the next: one axis's pair
+    # tables in memory at a time
+    axes = [make for name, make in zip(names, axis_makers(cycle, catalog, args.efficiency_mode,
+                                                           only=args.ideal))
+            if not args.axis or name in args.axis]
     if output == "json":
         from app.engine.export import sizing_document
 
-        doc = sizing_document(sizing, axes, args.ideal, args.feasible_only, args.sort, args.limit)
+        doc = sizing_document(cycle, catalog, args.efficiency_mode, axes, args.ideal,
+                              args.feasible_only, args.sort, args.limit)
         json.dump(_clean(doc), sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
         return 0
@@ -79,7 +83,8 @@ def run(args: argparse.Namespace) -> int:
         return 0
     from app.commands.size_tables import print_tables
 
-    print_tables(sizing, axes, args.ideal, args.feasible_only, args.sort, args.limit)
+    print_tables(cycle, catalog, args.efficiency_mode, axes, args.ideal, args.feasible_only,
+                 args.sort, args.limit)
     return 0
 
 

@@ -8,10 +8,11 @@ import io
 import os
 from collections import deque
 from concurrent.futures import ThreadPoolExecutor
-from typing import BinaryIO
+from typing import BinaryIO, Callable, Iterable, Iterator
 
 import numpy as np
 
+from app.engine.evaluate import PairTable
 from app.engine.export import STREAM_KEYS, Labels, pair_columns, pair_order
 from app.engine.study import AxisSizing
 
@@ -22,10 +23,11 @@ CHUNK = 20_000
 WORKERS = max(2, min(4, os.cpu_count() or 2))
 
 
-def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_only: bool,
-                sort: str, fmt: str) -> None:
-    """Every pair of `axes`, axis by axis in `sort` order, as JSON Lines (`fmt` "jsonl") or CSV
-    with one header row ("csv"); a value that does not apply is null (JSON) or empty (CSV).
+def write_pairs(out: BinaryIO, axes: Iterable[Callable[[], AxisSizing]], ideal: bool,
+                feasible_only: bool, sort: str, fmt: str) -> None:
+    """Every pair of the axes, axis by axis in `sort` order, as JSON Lines (`fmt` "jsonl") or
+    CSV with one header row ("csv"); a value that does not apply is null (JSON) or empty (CSV).
+    Each of `axes` sizes one axis (`axis_makers`), called once the one before is written.
 
     `WORKERS` threads format chunks while the next ones' columns are gathered (polars formats
     one chunk on one core, without holding the GIL); the chunks are written in order, with at
@@ -44,22 +46,33 @@ def write_pairs(out: BinaryIO, axes: list[AxisSizing], ideal: bool, feasible_onl
     texts: dict[tuple[str, ...], object] = {}  # each label list as a polars Series, made once
     with ThreadPoolExecutor(max_workers=WORKERS) as workers:
         ahead: deque = deque()
-        for a in axes:
-            table = a.table(ideal)
-            ps, ts = pair_order(table, feasible_only, sort)
-            for start in range(0, len(ps), CHUNK):
-                cols = pair_columns(table, ps[start:start + CHUNK], ts[start:start + CHUNK])
-                frame = pl.DataFrame({k: _column(pl, cols[k], texts) for k in STREAM_KEYS},
-                                     nan_to_null=True)
-                if len(ahead) == WORKERS:
-                    out.write(ahead.popleft().result().getbuffer())
-                ahead.append(workers.submit(formatted, frame, header))
-                header = False
+        for frame in _frames(pl, axes, ideal, feasible_only, sort, texts):
+            if len(ahead) == WORKERS:
+                out.write(ahead.popleft().result().getbuffer())
+            ahead.append(workers.submit(formatted, frame, header))
+            header = False
         while ahead:
             out.write(ahead.popleft().result().getbuffer())
     if header:  # nothing to write but the header: still a valid, empty CSV
         out.write((",".join(STREAM_KEYS) + "\n").encode())
     out.flush()
+
+
+def _frames(pl, axes: Iterable[Callable[[], AxisSizing]], ideal: bool, feasible_only: bool,
+            sort: str, texts: dict) -> Iterator:
+    """The chunks of every axis in turn as polars frames; an axis is sized when its first chunk
+    is asked for and let go after its last."""
+    for make in axes:
+        yield from _axis_frames(pl, make().table(ideal), feasible_only, sort, texts)
+
+
+def _axis_frames(pl, table: PairTable, feasible_only: bool, sort: str, texts: dict) -> Iterator:
+    """The pairs of one table in `sort` order, `CHUNK` at a time, as polars frames."""
+    ps, ts = pair_order(table, feasible_only, sort)
+    for start in range(0, len(ps), CHUNK):
+        cols = pair_columns(table, ps[start:start + CHUNK], ts[start:start + CHUNK])
+        yield pl.DataFrame({k: _column(pl, cols[k], texts) for k in STREAM_KEYS},
+                           nan_to_null=True)
 
 
 def _column(pl, values: np.ndarray | Labels, texts: dict):

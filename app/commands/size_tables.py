@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Callable, Iterable
+
 import numpy as np
 from rich.console import Console
 from rich.markup import escape
@@ -10,6 +12,8 @@ from rich.text import Text
 
 from app.engine.export import pair_count, pair_order, pds_order
 from app.engine.study import AxisSizing, Sizing, first_rejection, ratios_inside
+from app.model.catalog import Catalog
+from app.model.cycle import LoadCycle
 from app.model.errors import printable
 from app.wording import figure, plural
 
@@ -124,36 +128,45 @@ def _pair_table(sizing: Sizing, a: AxisSizing, ideal: bool, feasible_only: bool,
     return tab
 
 
-def print_tables(sizing: Sizing, axes: list[AxisSizing], ideal: bool, feasible_only: bool,
+def print_tables(cycle: LoadCycle, catalog: Catalog, mode: str,
+                 axes: Iterable[Callable[[], AxisSizing]], ideal: bool, feasible_only: bool,
                  sort: str, limit: int, console: Console | None = None) -> None:
-    """Header, then per axis the PDS intervals and the pairs; the reasons of the best failures."""
+    """Header, then per axis the PDS intervals and the pairs; the reasons of the best failures.
+    Each of `axes` sizes one axis (`axis_makers`), called when its tables are printed."""
     console = console or Console(highlight=False)
-    cycle, catalog = sizing.cycle, sizing.catalog
     console.print(f"[bold]kaplane size[/]  cycle [cyan]{markup(cycle.name)}[/] "
                   f"({plural(len(cycle.axes), 'axis', 'axes')}, T_c = {cycle.period:.3f} s)  "
                   f"catalogue [cyan]{markup(catalog.name)}[/] ({plural(len(catalog.pds), 'PDS', 'PDS')}, "
                   f"{plural(len(catalog.transmissions), 'transmission')})  "
-                  f"efficiency: {sizing.mode}")
+                  f"efficiency: {mode}")
     for note in cycle.notes:
         console.print(f"[yellow]note:[/] {markup(note, 10 * MAX_SHOWN)}")
     console.print(f"margins: [red]✗ < 1 fails[/], [yellow]! < {TIGHT} tight[/], "
                   f"[green]≥ {TIGHT} comfortable[/]; gearbox = worst of T2max, T2N, n1max, n1N")
     console.print(CODES_KEY)
-    for a in axes:
-        s = a.stats
-        console.print()
-        console.print(f"[bold]{markup(axis_title(a.name))}[/]: ω_peak {figure(s.omega_l_peak)} rad/s, "
-                      f"τ_peak {figure(s.tau_l_peak)} N·m, τ_rms {figure(s.tau_l_rms)} N·m, "
-                      f"α_peak {figure(s.alpha_l_peak)} rad/s², α_rms {figure(s.alpha_l_rms)} "
-                      f"rad/s², L̄ {figure(s.l_bar)} N·m/s²")
-        table = a.table(ideal)
-        rows = pds_order(table, limit)
-        console.print(_pds_table(a, rows))
-        console.print(_pair_table(sizing, a, ideal, feasible_only, sort, limit,
-                                  narrow=console.width < 100))
-        if not table.feasible.any():
-            console.print("[red]no feasible pair on this axis[/]")
-        for p in map(int, rows):
-            why = first_rejection(sizing, a.name, p, ideal)
-            if why and not feasible_only:
-                console.print(f"  [dim]{markup(table.pds_ids[p])}: {markup(why, 10 * MAX_SHOWN)}[/]")
+    for make in axes:
+        _print_axis(console, Sizing(cycle, catalog, mode, (make(),)), ideal, feasible_only, sort,
+                    limit)
+
+
+def _print_axis(console: Console, sizing: Sizing, ideal: bool, feasible_only: bool, sort: str,
+                limit: int) -> None:
+    """The tables of the one axis of `sizing`."""
+    a = sizing.axes[0]
+    s = a.stats
+    console.print()
+    console.print(f"[bold]{markup(axis_title(a.name))}[/]: ω_peak {figure(s.omega_l_peak)} rad/s, "
+                  f"τ_peak {figure(s.tau_l_peak)} N·m, τ_rms {figure(s.tau_l_rms)} N·m, "
+                  f"α_peak {figure(s.alpha_l_peak)} rad/s², α_rms {figure(s.alpha_l_rms)} "
+                  f"rad/s², L̄ {figure(s.l_bar)} N·m/s²")
+    table = a.table(ideal)
+    rows = pds_order(table, limit)
+    console.print(_pds_table(a, rows))
+    console.print(_pair_table(sizing, a, ideal, feasible_only, sort, limit,
+                              narrow=console.width < 100))
+    if not table.feasible.any():
+        console.print("[red]no feasible pair on this axis[/]")
+    for p in map(int, rows):
+        why = first_rejection(sizing, a.name, p, ideal)
+        if why and not feasible_only:
+            console.print(f"  [dim]{markup(table.pds_ids[p])}: {markup(why, 10 * MAX_SHOWN)}[/]")

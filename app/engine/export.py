@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable, Iterable
 
 import numpy as np
 
 from app import __version__
-from app.engine.study import AxisSizing, Sizing, ratios_inside
+from app.engine.study import AxisSizing, ratios_inside
 from app.engine.evaluate import MARGIN_KEYS, PairTable
+from app.model.catalog import Catalog
+from app.model.cycle import LoadCycle
 
 STAT_KEYS = ("omega_l_peak", "tau_l_peak", "alpha_l_peak", "tau_l_rms", "alpha_l_rms", "l_bar",
              "omega_l_mean_abs", "holding_torque", "j_equivalent")
@@ -176,28 +178,28 @@ def pds_order(table: PairTable, limit: int = 0) -> np.ndarray:
     return np.lexsort((-best, ~has))[:limit]
 
 
-def sizing_document(sizing: Sizing, axes: list[AxisSizing] | None = None, ideal: bool = False,
+def sizing_document(cycle: LoadCycle, catalog: Catalog, mode: str,
+                    axes: Iterable[Callable[[], AxisSizing]], ideal: bool = False,
                     feasible_only: bool = False, sort: str = "margin",
                     limit: int = 0) -> dict[str, Any]:
     """The whole study: inputs, per axis its statistics, its PDS and its pairs in `sort` order;
-    at most `limit` of each per axis (0: all), chosen as `pds_order` and `pair_order` do."""
-    axes = list(sizing.axes) if axes is None else axes
-    cycle = sizing.cycle
+    at most `limit` of each per axis (0: all), chosen as `pds_order` and `pair_order` do. Each
+    of `axes` sizes one axis (`axis_makers`), called in turn: one axis's pair tables at a time."""
     return {
         "kaplane": __version__,
-        "efficiency_mode": sizing.mode,
+        "efficiency_mode": mode,
         "ideal": ideal,
         "cycle": {"name": cycle.name, "period": cycle.period, "samples": int(len(cycle.t)),
                   "axes": list(cycle.axis_names), "notes": list(cycle.notes)},
-        "catalog": {"name": sizing.catalog.name, "path": sizing.catalog.path,
-                    "pds": len(sizing.catalog.pds),
-                    "transmissions": len(sizing.catalog.transmissions)},
-        "axes": [_axis_document(a, a.table(ideal), feasible_only, sort, limit) for a in axes],
+        "catalog": {"name": catalog.name, "path": catalog.path, "pds": len(catalog.pds),
+                    "transmissions": len(catalog.transmissions)},
+        "axes": [_axis_document(make(), ideal, feasible_only, sort, limit) for make in axes],
     }
 
 
-def _axis_document(a: AxisSizing, table: PairTable, feasible_only: bool, sort: str,
+def _axis_document(a: AxisSizing, ideal: bool, feasible_only: bool, sort: str,
                    limit: int) -> dict[str, Any]:
+    table = a.table(ideal)
     ps, ts = pair_order(table, feasible_only, sort, limit)
     return {
         "name": a.name,

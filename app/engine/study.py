@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
+from functools import partial
+from typing import Callable
 
 import numpy as np
 
@@ -104,6 +106,16 @@ def size_study(cycle: LoadCycle, catalog: Catalog, mode: EfficiencyMode = "power
     """Size every axis of `cycle` against `catalog` (paper §2-§7, E1-E5, E8, E9); `stats` are
     `study_stats(cycle)` when the caller has them already. `only` True or False evaluates the
     ideal or the catalogue's transmissions alone: half the work, for a view that shows one."""
+    return Sizing(cycle, catalog, mode,
+                  tuple(make() for make in axis_makers(cycle, catalog, mode, stats, only)))
+
+
+def axis_makers(cycle: LoadCycle, catalog: Catalog, mode: EfficiencyMode = "power-flow",
+                stats: tuple[AxisStats, ...] | None = None, only: bool | None = None
+                ) -> tuple[Callable[[], AxisSizing], ...]:
+    """Per axis of `cycle`, in order, a function that sizes it as `size_study` does: a caller
+    done with one axis before it sizes the next holds one axis's pair tables, not all of them
+    (~200 MB an axis for 100 PDS × 9,900 transmissions)."""
     stats = study_stats(cycle) if stats is None else stats
     names = [s.mixed.axis for s in stats]
     if tuple(names) != cycle.axis_names:
@@ -112,9 +124,8 @@ def size_study(cycle: LoadCycle, catalog: Catalog, mode: EfficiencyMode = "power
     pds = PdsArrays.of(catalog.pds)
     trs = TransmissionArrays.of(catalog.transmissions)
     checks = any(needs_sample_checks(p) for p in catalog.pds)
-    return Sizing(cycle, catalog, mode,
-                  tuple(size_axis(cycle, a, s, catalog, pds, trs, mode, checks, only)
-                        for a, s in zip(cycle.axes, stats)))
+    return tuple(partial(size_axis, cycle, a, s, catalog, pds, trs, mode, checks, only)
+                 for a, s in zip(cycle.axes, stats))
 
 
 def update_study(previous: Sizing, catalog: Catalog) -> Sizing:
