@@ -125,6 +125,11 @@ def ratio_range_text(lo: float, hi: float) -> str:
 #: catalogue builds one row, not 2,000, and leaves the garbage collector little to scan. A row
 #: is a function of its key, so reusing it cannot change what the sheet shows.
 _LAST_TRIAGE: dict[tuple, dict[tuple, Row]] = {}
+#: The rows of the last few (sizing, ideal or real, cycle variants) asked for, the sizing kept in
+#: the value so its id stays unique: rows are a function of the three, and m, i, the axis keys
+#: and the pairs filter come back to the same few (no 2,000 rows built again at each m).
+_TRIAGE_MEMO: dict[tuple, tuple[object, list[Row]]] = {}
+TRIAGE_MEMO_SIZE = 4
 #: Widest a PDS name is shown: the frozen id and name leave most of an 80-column terminal to the
 #: columns that scroll.
 NAME_WIDTH = 18
@@ -134,6 +139,17 @@ TRIAGE_FIELDS = (("tau_rated", "tau_rated"), ("tau_max", "tau_max"), ("J_m", "j_
 
 
 def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) -> list[Row]:
+    """`build_triage_rows`, built once for the last few sizings asked for."""
+    key = (id(sizing), bool(ideal),
+           None if every_variant is None else tuple(every_variant.tolist()))
+    if key not in _TRIAGE_MEMO:
+        while len(_TRIAGE_MEMO) >= TRIAGE_MEMO_SIZE:
+            _TRIAGE_MEMO.pop(next(iter(_TRIAGE_MEMO)))
+        _TRIAGE_MEMO[key] = (sizing, build_triage_rows(sizing, ideal, every_variant))
+    return list(_TRIAGE_MEMO[key][1])
+
+
+def build_triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) -> list[Row]:
     """One row per PDS: per axis the feasible ratio range (30)-(34), the catalogue ratios inside
     it, the worst margin of the axis's best pair (of its best failing pair, with ✗, when none
     is feasible: it says how far the PDS is); whether it serves every axis (and every

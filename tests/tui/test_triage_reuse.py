@@ -15,7 +15,7 @@ def shown(rows):
 
 def fresh_rows(sizing, ideal):
     sheets._LAST_TRIAGE.clear()
-    return sheets.triage_rows(sizing, ideal)
+    return sheets.build_triage_rows(sizing, ideal)
 
 
 def test_rows_of_untouched_entries_are_reused_and_equal_fresh_ones(study):
@@ -68,3 +68,26 @@ def test_a_mode_toggle_keeps_the_cells_it_does_not_change(study):
     assert {"pds", "name", "tau_rated", "J_m"} <= kept and changed
     assert all(a.cells[k] is b.cells[k] for a, b in zip(real, ideal) for k in a.cells
                if a.cells[k] == b.cells[k])  # every equal cell is the old one, none a copy
+
+
+def test_the_rows_of_a_sizing_are_built_once_for_the_last_few(study, monkeypatch):
+    cycle, catalog = study
+    s = Session.open([cycle], catalog)
+    built = []
+    build = sheets.build_triage_rows
+    monkeypatch.setattr(sheets, "build_triage_rows",
+                        lambda *args: built.append(args[:2]) or build(*args))
+    real = sheets.triage_rows(s.sizing(), False)
+    s.toggle_mode()
+    other = sheets.triage_rows(s.sizing(), False)
+    sheets._LAST_TRIAGE.clear()
+    assert shown(other) == shown(build(s.sizing(), False))
+    s.toggle_mode()
+    again = sheets.triage_rows(s.sizing(), False)  # m, then m back: nothing built
+    assert len(built) == 2 and [a is b for a, b in zip(real, again)] == [True] * len(real)
+    s.apply(SetField("pds", 2, "tau_rated", "0.30 N*m"))  # a new sizing: built
+    edited = sheets.triage_rows(s.sizing(), False)
+    assert len(built) == 3 and edited[2].cells["tau_rated"].text == "0.30 N*m"
+    for ideal in (True, False):
+        sheets.triage_rows(s.sizing(), ideal)
+    assert len(sheets._TRIAGE_MEMO) <= sheets.TRIAGE_MEMO_SIZE

@@ -13,7 +13,6 @@ from rich.segment import Segment
 from rich.style import Style
 from rich.text import Text
 from textual.binding import Binding
-from textual.coordinate import Coordinate
 from textual.geometry import Region, Size
 from textual.message import Message
 from textual.widgets import DataTable
@@ -244,12 +243,25 @@ class Sheet(DataTable):
 
     def _update_changed(self, old_rows: list[Row]) -> None:
         """Rewrite only the cells whose text or class changed (the same rows in the same order,
-        every column as wide as before): an edit of one entry then costs a few cells."""
+        every column as wide as before): an edit of one entry then costs a few cells. A row or
+        cell that is the old one itself is not read; the new cells go into the table's data
+        with one repaint for all (DataTable's `update_cell` repaints at each: a mode change
+        rewrites ~1,400 cells of a 500-row sheet)."""
+        styles = self._styles()
+        changed = False
         for i, (old, new) in enumerate(zip(old_rows, self.rows_model)):
-            for j, c in enumerate(self.columns_spec):
-                now = new.cells.get(c.key)
-                if _shown(old.cells.get(c.key)) != _shown(now):
-                    self.update_cell_at(Coordinate(i, j), self._cell(now, c))
+            if old is new:
+                continue
+            data = None
+            for c in self.columns_spec:
+                now, was = new.cells.get(c.key), old.cells.get(c.key)
+                if now is not was and _shown(was) != _shown(now):
+                    data = data or self._data[self._row_locations.get_key(i)]
+                    data[c.key] = self._cell(now, c, styles)
+                    changed = True
+        if changed:
+            self._update_count += 1
+            self.refresh()
 
     def _header(self, c: Column) -> Text:
         mark = ""
