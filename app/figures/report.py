@@ -11,6 +11,8 @@ import datetime as _dt
 import io
 import os
 from dataclasses import dataclass, field
+from functools import lru_cache
+from itertools import accumulate
 from pathlib import Path
 
 import matplotlib
@@ -38,6 +40,7 @@ WIDTH = RIGHT - LEFT
 LEADING = 1.38          # line height as a multiple of the font size
 MIN_TABLE_SIZE = 5.5    # a wide table shrinks its font down to this, then stops
 CELL_PAD = 7.0          # points between table columns
+AVERAGE_CHAR = 0.55     # a character's mean width, in font sizes: where wrapping starts to look
 #: Inches per panel row of a figure page; the figure takes at most the page's printable height.
 FIGURE_ROW_HEIGHT = 3.2
 KIND_COLORS = {"normal": "black", "note": "#444444", "warning": "#b00000"}
@@ -81,26 +84,47 @@ class FigurePage:
 Page = TextPage | FigurePage
 
 
+@lru_cache(maxsize=4096)
 def text_width(text: str, size: float, weight: str = "normal") -> float:
-    """Width in points of `text` set in the style's font."""
+    """Width in points of `text` set in the style's font (remembered: matplotlib lays a string
+    out anew each time, ~20 µs a character, and tables and wrapping ask for the same ones)."""
     prop = FontProperties(family=style.FONT, size=size, weight=weight)
     return text_to_path.get_text_width_height_descent(text, prop, ismath=False)[0]
 
 
 def wrap(text: str, size: float, width: float, weight: str = "normal") -> list[str]:
-    """Greedy word wrap of `text` (keeping its own line breaks) to lines at most `width` wide."""
+    """Greedy word wrap of `text` (keeping its own line breaks) to lines at most `width` wide:
+    each line takes words while they fit. A line grows with every word, so the count that
+    fits is found by stepping from a guess by characters: a few lines measured, not each."""
+    def fits(words: list[str]) -> bool:
+        return text_width(_line(words), size, weight) <= width
+
+    chars = width / (AVERAGE_CHAR * size)  # about as many characters fit
     lines: list[str] = []
     for raw in text.split("\n"):
-        line = ""
-        for word in raw.split(" "):
-            candidate = f"{line} {word}" if line else word
-            if line and text_width(candidate, size, weight) > width:
-                lines.append(line)
-                line = word
+        words = raw.split(" ")
+        while words:
+            # the words up to the first non-empty one go on the line unmeasured, as the
+            # greedy loop takes them, then every word while the line fits
+            first = next((k + 1 for k, w in enumerate(words) if w), len(words))
+            guess = sum(1 for n in accumulate(len(w) + 1 for w in words) if n <= chars + 1)
+            n = min(max(guess, first), len(words))
+            if n > first and not fits(words[:n]):
+                n -= 1
+                while n > first and not fits(words[:n]):
+                    n -= 1
             else:
-                line = candidate
-        lines.append(line)
+                while n < len(words) and fits(words[:n + 1]):
+                    n += 1
+            lines.append(_line(words[:n]))
+            words = words[n:]
     return lines
+
+
+def _line(words: list[str]) -> str:
+    """The words as the greedy wrap joins them: empty words before the first one vanish."""
+    first = next((k for k, w in enumerate(words) if w), len(words) - 1)
+    return " ".join(words[first:])
 
 
 class _Flow:
