@@ -95,6 +95,7 @@ class AxisProblem:
         self.noise = max(noise_level(y, u, source.grid.period),
                          NOISE_FLOOR * float(np.sqrt(np.mean(y ** 2))), 1e-150)
         self._subset: np.ndarray | None = None
+        self._slope: tuple | None = None
 
     def with_source(self, source: CycleSignals) -> "AxisProblem":
         """The same measurement against other model signals (noise level and folds kept)."""
@@ -127,6 +128,30 @@ class AxisProblem:
             torque = self.source.ratio * apply(x, fit.q[fit.slices[ti]]) / sig.factor
             total = torque if total is None else total + torque
         return total
+
+    def slope(self, values: np.ndarray) -> np.ndarray:
+        """d(values)/dt at the samples, as `np.gradient(values, t)` computes it (second order
+        inside, first order at the ends), its coefficients taken once: a lag's column is the
+        prediction's slope, taken at every step of its scan."""
+        if self._slope is None:
+            dx = np.diff(self.t)
+            if (np.diff(dx) == 0).all():
+                self._slope = (dx[0],)
+            else:
+                dx1, dx2 = dx[:-1], dx[1:]
+                self._slope = (-dx2 / (dx1 * (dx1 + dx2)), (dx2 - dx1) / (dx1 * dx2),
+                               dx1 / (dx2 * (dx1 + dx2)), dx[0], dx[-1])
+        out = np.empty_like(values)
+        if len(self._slope) == 1:
+            h = self._slope[0]
+            out[1:-1] = (values[2:] - values[:-2]) / (2.0 * h)
+            first = last = h
+        else:
+            a, b, c, first, last = self._slope
+            out[1:-1] = a * values[:-2] + b * values[1:-1] + c * values[2:]
+        out[0] = (values[1] - values[0]) / first
+        out[-1] = (values[-1] - values[-2]) / last
+        return out
 
     def signals(self, d: float = 0.0) -> Signals:
         """The model's signals with the torque lagging the motion by d trace seconds."""
@@ -200,7 +225,7 @@ class AxisProblem:
         value = nl[name]
         if e.shift:
             prediction = sig.tau_model + apply(x, q)
-            return -np.gradient(prediction, self.t)
+            return -self.slope(prediction)
         h = 1e-3 * abs(value) if value else 1e-6
         out = []
         for v in (value + h, value - h):
@@ -381,7 +406,7 @@ class AxisProblem:
         others = [t for t in terms if not t[0].shift]
         d, fit = base.delay, base
         for i in range(12):
-            slope = -np.gradient(self.prediction(fit), self.t)
+            slope = -self.slope(self.prediction(fit))
             step = inner(slope, fit.residual) / max(inner(slope, slope), 1e-300)
             if i == 0 and step ** 2 * inner(slope, slope) < SCAN_FLOOR * self.noise ** 2 * self.n:
                 return {"d": float(np.clip(d + step, lo, hi))}  # a lag that explains nothing
@@ -507,4 +532,4 @@ def design(fit: Fit) -> np.ndarray:
 
 
 def delay_column(problem: AxisProblem, fit: Fit) -> np.ndarray:
-    return -np.gradient(problem.prediction(fit), problem.t)[:, None]
+    return -problem.slope(problem.prediction(fit))[:, None]

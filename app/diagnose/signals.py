@@ -80,7 +80,9 @@ class CycleSignals:
         # power τ_l ω_l there (E2), as the engine decides it at each row: the flow turns between
         # rows, where the interpolated power crosses zero, not at the nearer row
         self.load = o(axis.tau) / i
-        self.flow_torque, self.omega_l = o(loaded.tau), o(axis.omega)
+        # (without a found load, the flow follows the model's own load: its sign is read once)
+        self.flow_torque = None if extra_load is None else o(loaded.tau)
+        self.omega_l = o(axis.omega)
         self.rest = o(trace.tau_m - factor * loaded.tau / i)
         self.factor = o(factor)
         self.tau_m = self.factor * self.load + self.rest
@@ -137,7 +139,8 @@ class CycleSignals:
         load = read(self.load)
         motoring = np.ones(u.shape, dtype=bool)
         if self.mode == "power-flow":
-            motoring = read(self.flow_torque) * read(self.omega_l) >= 0
+            flow = load if self.flow_torque is None else read(self.flow_torque)
+            motoring = flow * read(self.omega_l) >= 0
         factor = np.where(motoring, 1.0 / self.eta, self.eta_r)
         payload, static = read(self.payload), read(self.static)
         return Signals(u, u if t is None else t, read(self.omega_m), read(self.alpha_m), theta,

@@ -11,7 +11,7 @@ from scipy.linalg import subspace_angles
 from scipy.optimize import lsq_linear
 from scipy.signal import lfilter
 
-from app.diagnose.fitting import (correlation_length, folds_of, robust_covariance,
+from app.diagnose.fitting import (AxisProblem, correlation_length, folds_of, robust_covariance,
                                   solve_with_folds)
 from app.diagnose.linalg import orthonormal, solve_bounded
 from app.diagnose.residuals import PHASES, noise_level, phase_labels, structure_test
@@ -173,3 +173,18 @@ def test_phase_labels_of_a_swing_that_reverses(catalog):
     labels = [PHASES[i] for i in phase_labels(source, source.at(times, times))]
     assert labels == ["accelerating", "constant speed", "decelerating", "reversal", "reversal",
                       "accelerating", "reversal"]
+
+
+@pytest.mark.parametrize("uneven", [False, True])
+def test_lag_column_slope_is_exact_on_a_quadratic_inside(uneven):
+    # second-order differences inside (exact on a quadratic), first order at the two ends, on an
+    # even and an uneven sampling; the same numbers as numpy's gradient
+    rng = np.random.default_rng(6)
+    t = np.cumsum(rng.uniform(0.5, 1.5, 400)) * 1e-3 if uneven else np.arange(400) * 1e-3
+    problem = object.__new__(AxisProblem)
+    problem.t, problem._slope = t, None
+    f = 3.0 * t ** 2 - 2.0 * t + 0.5
+    got = problem.slope(f)
+    np.testing.assert_allclose(got[1:-1], 6.0 * t[1:-1] - 2.0, rtol=1e-9, atol=1e-9)
+    assert got[0] == pytest.approx((f[1] - f[0]) / (t[1] - t[0]))
+    np.testing.assert_array_equal(got, np.gradient(f, t))
