@@ -32,6 +32,8 @@ PALETTE: dict[str, tuple[int, int, int]] = {
 }
 ZOOM_STEP = 1.5
 PAN_STEP = 0.15
+#: Drawings a plot keeps (figure and view), to show again without drawing.
+DRAWN_KEPT = 4
 
 
 @lru_cache(maxsize=None)
@@ -118,7 +120,9 @@ class PlotView(Widget, can_focus=True):
         self.set_reactive(PlotView.figure, figure)
         self._rasters: list[tuple[int, int, PanelRaster]] = []
         self._lines: list[Strip] = []
-        self._drawn: tuple | None = None
+        #: (figure, view state) -> (figure, rasters, lines) of the last few drawn, the figure
+        #: kept so its id stays unique (m and back, the cursor back on a row: nothing drawn).
+        self._drawn: dict[tuple, tuple] = {}
 
     def draw(self, width: int, height: int,
              mono: bool = False) -> list[tuple[int, int, PanelRaster]]:
@@ -143,14 +147,17 @@ class PlotView(Widget, can_focus=True):
 
     def render_line(self, y: int) -> Strip:
         """Row `y` of the drawn panels (Textual's line API: segments straight from the rasters,
-        drawn once per change of figure, view or size)."""
+        drawn once per figure, view and size, the last `DRAWN_KEPT` of them kept)."""
         width, height, base = self.size.width, self.size.height, self.visual_style.rich_style
         mono = self.app.monochrome
-        state = (self.highlight, self.only, self.zoom, self.legend, width, height, base, mono)
-        if self._drawn is None or self._drawn[0] is not self.figure or self._drawn[1] != state:
+        key = (id(self.figure), self.highlight, self.only, self.zoom, self.legend, width, height,
+               base, mono)
+        if key not in self._drawn:
+            while len(self._drawn) >= DRAWN_KEPT:
+                self._drawn.pop(next(iter(self._drawn)))
             self._rasters = self.draw(width, height, mono)
-            self._lines = self._strips(width, height, base)
-            self._drawn = (self.figure, state)
+            self._drawn[key] = (self.figure, self._rasters, self._strips(width, height, base))
+        _, self._rasters, self._lines = self._drawn[key]
         return self._lines[y] if y < len(self._lines) else Strip.blank(width, base)
 
     def _strips(self, width: int, height: int, base: Style) -> list[Strip]:
