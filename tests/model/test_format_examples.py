@@ -127,6 +127,23 @@ def test_example_scara_and_trajectory_give_the_closed_form_torques(tmp_path, cap
         assert load_cycle(out).axis(name).tau == pytest.approx(shipped.axis(name).tau, abs=1e-12)
 
 
+def test_example_trace_is_what_the_documented_synth_command_writes(tmp_path):
+    # the command in docs/formats.md, run again: the same samples (its torques are quantised to
+    # 0.001 N*m, so a last-digit difference of another machine may move one by a quantum)
+    doc = (PROJECT_ROOT / "docs" / "formats.md").read_text(encoding="utf-8")
+    command = re.search(r"kaplane (synth [^\n]*scara-trace\.csv)", doc).group(1).split()
+    out = tmp_path / "trace.csv"
+    words = [str(PROJECT_ROOT / w) if w.startswith(("cycles/", "catalogs/")) else w
+             for w in command[:-1]]
+    assert main([*words, str(out)]) == 0
+    made, shipped = load_trace(out), load_trace(CYCLES / "scara-trace.csv")
+    assert made.t == pytest.approx(shipped.t, abs=1e-12)
+    for name in shipped.axis_names:
+        assert made.axis(name).omega_m == pytest.approx(shipped.axis(name).omega_m, abs=1e-9)
+        step = np.abs(made.axis(name).tau_m - shipped.axis(name).tau_m)
+        assert np.max(step) <= 0.001 + 1e-12 and np.mean(step > 1e-12) < 0.01
+
+
 def test_example_waypoints_stop_at_each_waypoint_in_degrees():
     from app.mechanics.urdf import actuated_joints, load_robot, load_waypoints
 
@@ -150,7 +167,8 @@ def test_example_trace_and_study_diagnose_the_hidden_friction():
     cycle = load_cycle(CYCLES / study["cycle"])
     assert (CYCLES / study["measured"]).resolve() == (CYCLES / "scara-trace.csv").resolve()
     added = added_ids(study)
-    assert added == {"shoulder": ("coulomb",), "elbow": ("coulomb",)}
+    # synth hides it at the motor shaft (its default side), where the saved fit placed it
+    assert added == {"shoulder": ("coulomb@motor",), "elbow": ("coulomb@motor",)}
     result = diagnose(cycle, catalog, study["pds"], study["transmission"], trace, added)
     for axis in result.axes:
         (fitted,) = axis.result.added
