@@ -194,7 +194,7 @@ class KaplaneApp(App):
         self.session = session
         self.switch_screen(TriageScreen())
         self._update_title()
-        self.call_after_refresh(heap.settle)
+        self.call_after_refresh(self.warm_up)
         if self.measured is None:
             return
         from app.model.measurement import recorded_pair
@@ -205,6 +205,27 @@ class KaplaneApp(App):
             self._diagnose(self.measured, self.measured_pair,
                            "recorded in the trace" if self.measured_pair
                            == recorded_pair(self.measured) else "--pds/--transmission")
+
+    @work(thread=True, group="warm-up")
+    def warm_up(self) -> None:
+        """While the user reads the first sheet: import what the first ?, Enter, Ctrl+P, t and d
+        need (Rich's Markdown alone is ~100 ms) and build the help of both sheets; the study's
+        objects are frozen once it is done (`on_worker_state_changed`)."""
+        from app.tui import commands  # noqa: F401 - imported for the palette's first opening
+        from app.tui.screens import detail, figure_view  # noqa: F401 - likewise
+        from app.tui.screens.feasibility import FeasibilityScreen
+        from app.tui.screens.help import help_renderable
+        from app.tui.screens.triage import TriageScreen
+
+        for screen in (TriageScreen, FeasibilityScreen):
+            help_renderable(screen)
+
+    def on_worker_state_changed(self, event) -> None:
+        from textual.worker import WorkerState
+
+        if event.worker.group == "warm-up" and event.state in (WorkerState.SUCCESS,
+                                                                WorkerState.ERROR):
+            heap.settle()
 
     def _read_layouts(self, session) -> None:
         """The sheets' layouts from the study file; a malformed one is told, and the sheets keep

@@ -64,3 +64,32 @@ def test_full_collections_wait_for_an_idle_tick():
     finally:
         collector.stop()
     assert gc.get_threshold() == before
+
+
+def test_the_app_warms_up_then_freezes_the_study(study):
+    import asyncio
+
+    from driving import until
+
+    from app.tui.app import KaplaneApp
+    from app.tui.screens.feasibility import FeasibilityScreen
+    from app.tui.screens.help import help_renderable
+    from app.tui.screens.triage import TriageScreen
+
+    before = gc.get_threshold()
+
+    async def main():
+        gc.unfreeze()
+        help_renderable.cache_clear()
+        app = KaplaneApp([study[0]], study[1])
+        async with app.run_test(size=(80, 24)) as pilot:
+            assert await until(pilot, lambda: gc.get_freeze_count() > 0)
+            assert gc.get_threshold()[2] == heap.FULL_EVERY
+            assert help_renderable.cache_info().currsize == 2
+            assert help_renderable(TriageScreen) is help_renderable(TriageScreen)
+            assert help_renderable(FeasibilityScreen) is not help_renderable(TriageScreen)
+    try:
+        asyncio.run(main())
+        assert gc.get_threshold() == before  # CPython's thresholds back when the app ends
+    finally:
+        gc.unfreeze()
