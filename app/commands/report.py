@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import datetime as dt
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from app.commands.common import add_study_arguments
@@ -37,17 +38,33 @@ def parse_selection(text: str) -> tuple[str, tuple[str, str]]:
 def run(args: argparse.Namespace) -> int:
     from app.commands.common import load_sizing
     from app.defaults import DEFAULT_CATALOG, DEFAULT_CYCLE
-    from app.figures.report import write_report
-    from app.model.inputs import input_files
-    from app.plots.report import report_document
+    from app.engine import study  # noqa: F401  (the study's modules before the worker starts)
+    from app.model import catalog, cycle  # noqa: F401
 
     if args.output.suffix.lower() != ".pdf":
         raise KaplaneError(str(args.output), "file extension", ".pdf", args.output.suffix or "none")
     selections = dict(parse_selection(s) for s in args.select)
-    sizing = load_sizing(args)
-    inputs = input_files(args.cycle or DEFAULT_CYCLE, args.catalog or DEFAULT_CATALOG)
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        # while the study runs (numpy and polars mostly without the GIL), a worker reads the
+        # checksums and imports matplotlib: ~1 s of an hour-long cycle's report
+        inputs = pool.submit(_checksums_and_drawing, args.cycle or DEFAULT_CYCLE,
+                             args.catalog or DEFAULT_CATALOG)
+        sizing = load_sizing(args)
+        inputs = inputs.result()
+    from app.figures.report import write_report
+    from app.plots.report import report_document
+
     created = dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     doc = report_document(sizing, inputs, selections, created)
     pages = write_report(doc, args.output)
     print(f"wrote {args.output} ({pages} pages)")
     return 0
+
+
+def _checksums_and_drawing(cycle: Path, catalog: Path):
+    """The input files with their checksums; the report's drawing modules imported."""
+    import app.figures.report  # noqa: F401
+    import app.plots.report  # noqa: F401
+    from app.model.inputs import input_files
+
+    return input_files(cycle, catalog)

@@ -35,5 +35,10 @@ def input_files(cycle_path: Path, catalog_path: Path) -> tuple[InputFile, ...]:
         if isinstance(doc, dict) and isinstance(doc.get("data"), str):
             files.append(("cycle data", cycle_path.parent / doc["data"]))
     files.append(("catalogue", catalog_path))
-    return tuple(InputFile(role, shown_path(path), hashlib.sha256(path.read_bytes()).hexdigest())
-                 for role, path in files)
+    return tuple(InputFile(role, shown_path(path), _sha256(path)) for role, path in files)
+
+
+def _sha256(path: Path) -> str:
+    """The file's SHA-256, read in pieces: an hour-long cycle is 200 MB."""
+    with path.open("rb") as f:
+        return hashlib.file_digest(f, "sha256").hexdigest()
