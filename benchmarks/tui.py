@@ -8,7 +8,15 @@ that paints one line (the floor no TUI beats); an edit done the brute way — re
 reload and re-validate the whole catalogue, re-size, repaint — against the app's edit command,
 which re-validates the one changed entry; and for the keys, an unbound key followed by the
 same full repaint (the floor of any key on that screen; on a loaded machine every figure grows,
-the ratio to the floor much less). Run: python benchmarks/tui.py [--cycle PATH] [--keys-only]
+the ratio to the floor much less).
+
+A key is marked against its target by the process's CPU time from the key to its screen
+repainted (median of the runs; the first press, which fills caches, beside it): the wall time
+adds the pilot's own waits for idleness (~4 sleeps of 20 ms: the floor's ~90 ms on an idle
+machine) and, on a shared machine, the wait for a core. Full collections of the cycle
+collector run on the app's idle tick, not inside a key (app/tui/heap.py); the cost of one on
+the heap the keys leave is printed after them. Run: python benchmarks/tui.py [--cycle PATH]
+[--keys-only] [--paper-only] [--runs N]
 """
 
 from __future__ import annotations
@@ -166,10 +174,45 @@ class CollectorClock:
         gc.callbacks.remove(self._tick)
 
 
-async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, list, float]:
+async def timed_key(app, pilot, key: str, clock: CollectorClock) -> tuple[float, float, float]:
+    """Key → its screen repainted: wall time, the process's CPU time, CPU time collecting."""
+    clock.reset()
+    t, c = time.perf_counter(), time.process_time()
+    await pilot.press(key)
+    await app.workers.wait_for_complete()
+    await pilot.pause()
+    app.screen._compositor.render_update(full=True)
+    return time.perf_counter() - t, time.process_time() - c, clock.spent
+
+
+async def palette_floor(runs: int) -> float:
+    """Median CPU time of Ctrl+P → Textual's own command palette repainted, on a bare Textual
+    app (its system commands only): the floor of our palette, which is Textual's."""
+    from textual.app import App
+    from textual.widgets import Footer, Static
+
+    class Bare(App):
+        def compose(self):
+            yield Static("hello")
+            yield Footer()
+
+    app, clock, cpu = Bare(), CollectorClock(), []
+    async with app.run_test(size=(160, 48)) as pilot:
+        await pilot.pause()
+        for _ in range(runs):
+            cpu.append((await timed_key(app, pilot, "ctrl+p", clock))[1])
+            await timed_key(app, pilot, "escape", clock)
+    clock.close()
+    return statistics.median(cpu)
+
+
+async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, list, list,
+                                                                      float, float]:
     """Median key → repainted screen for each of KEYS (wall, the process's CPU time: on a
     shared machine the wall time is mostly waiting, and the CPU time of that in the cycle
-    collector), and the floor: an unbound key (F12) followed by the same full repaint."""
+    collector), the CPU time of each key's first press, the floor (an unbound key, F12,
+    followed by the same full repaint), and the CPU time of a full collection of the heap the
+    keys leave (what the app's idle tick pays)."""
     from app.tui.app import KaplaneApp
     from app.tui.screens.triage import TriageScreen
 
@@ -177,13 +220,7 @@ async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, 
     clock = CollectorClock()
 
     async def timed(pilot, key: str) -> tuple[float, float, float]:
-        clock.reset()
-        t, c = time.perf_counter(), time.process_time()
-        await pilot.press(key)
-        await app.workers.wait_for_complete()
-        await pilot.pause()
-        app.screen._compositor.render_update(full=True)
-        return time.perf_counter() - t, time.process_time() - c, clock.spent
+        return await timed_key(app, pilot, key, clock)
 
     times: dict[int, list[tuple[float, float, float]]] = {i: [] for i in range(len(KEYS))}
     floor = []
@@ -192,15 +229,21 @@ async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, 
             await asyncio.sleep(0.01)
         await app.workers.wait_for_complete()
         await pilot.pause()
+        await app.workers.wait_for_complete()  # the warm-up the first paint starts
+        await pilot.pause()
         for _ in range(runs):
             for i, (key, _, back) in enumerate(KEYS):
                 times[i].append(await timed(pilot, key))
                 if back:
                     await timed(pilot, back)
             floor.append((await timed(pilot, "f12"))[0])
+        c = time.process_time()
+        gc.collect()
+        idle = time.process_time() - c
     clock.close()
     return (*([statistics.median(t[k] for t in times[i]) for i in range(len(KEYS))]
-              for k in range(3)), statistics.median(floor))
+              for k in range(3)), [times[i][0][1] for i in range(len(KEYS))],
+            statistics.median(floor), idle)
 
 
 def main() -> None:
@@ -219,13 +262,19 @@ def main() -> None:
     catalogs = (("paper catalogue", DEFAULT_CATALOG, 100), ("2,000 entries", big, 300))
     catalogs = catalogs[:1] if args.paper_only else catalogs
     for label, catalog, target in catalogs:
-        medians, cpu, collector, floor = asyncio.run(key_times(cycle, catalog, args.runs))
-        print(f"keys, {label} (target {target} ms; floor: unbound key + repaint "
+        medians, cpu, collector, first, floor, idle = asyncio.run(
+            key_times(cycle, catalog, args.runs))
+        print(f"keys, {label} (target {target} ms CPU; wall floor: unbound key + repaint "
               f"{floor * 1e3:.0f} ms):")
-        for (key, what, _), t, c, g in zip(KEYS, medians, cpu, collector):
-            mark = "ok" if t * 1e3 <= target else "SLOW"
-            print(f"  {key:<14} {what:<22} {t * 1e3:6.0f} ms  {mark:<4}  ×{t / floor:.1f} floor"
-                  f"  (CPU {c * 1e3:.0f} ms, {g * 1e3:.0f} of it collecting cycles)")
+        for (key, what, _), t, c, g, f in zip(KEYS, medians, cpu, collector, first):
+            mark = "ok" if c * 1e3 <= target else "SLOW"
+            first_mark = "" if f * 1e3 <= target else " SLOW"
+            print(f"  {key:<14} {what:<22} CPU {c * 1e3:4.0f} ms  {mark:<4} (first {f * 1e3:4.0f} ms"
+                  f"{first_mark}; {g * 1e3:.0f} ms collecting cycles)  wall {t * 1e3:4.0f} ms"
+                  f" ×{t / floor:.1f} floor")
+        print(f"  a full collection on the idle tick, after the keys: {idle * 1e3:.0f} ms CPU")
+    palette = asyncio.run(palette_floor(args.runs))
+    print(f"ctrl+p floor: Textual's command palette on a bare Textual app {palette * 1e3:.0f} ms CPU")
     if args.keys_only:
         return
 
