@@ -12,6 +12,7 @@ from importlib.resources import files
 
 from rich.console import Group
 from rich.markdown import Markdown
+from rich.measure import Measurement
 from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
@@ -105,8 +106,23 @@ def keys_text(current: type | None = None) -> Text:
                           for heading, rows in key_rows(current)))
 
 
+class FullWidth:
+    """A renderable that measures as wide as it is given, without measuring what it holds: the
+    help's tables and Markdown fill the width anyway, and measuring them (the `RichLog` does, to
+    size what it writes) took a third of the help's first opening."""
+
+    def __init__(self, renderable) -> None:
+        self.renderable = renderable
+
+    def __rich_console__(self, console, options):
+        yield self.renderable
+
+    def __rich_measure__(self, console, options) -> Measurement:
+        return Measurement(options.max_width, options.max_width)
+
+
 @cache
-def help_renderable(current: type | None) -> Group:
+def help_renderable(current: type | None) -> FullWidth:
     """The key tables (a text column that wraps beside the keys), then the help text; built
     once per screen kind."""
     parts = []
@@ -119,7 +135,7 @@ def help_renderable(current: type | None) -> Group:
             table.add_row(keys, text)
         parts += [table, Text("")]
     prose = files("app.tui").joinpath("help.md").read_text(encoding="utf-8")
-    return Group(*parts, Markdown(prose))
+    return FullWidth(Group(*parts, Markdown(prose)))
 
 
 class HelpScreen(Screen[None]):
