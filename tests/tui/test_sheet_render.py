@@ -1,6 +1,7 @@
 """The sheet draws its cells by hand (not through Rich's layout of a padded renderable): the
 segments are DataTable's own for every kind of cell, justification, width (one too narrow for
-the text too), cursor, hover, frozen column and colour or none."""
+the text too), cursor, hover, frozen column and colour or none. New rows, not measured, leave the
+table as large as DataTable's measuring would."""
 
 import asyncio
 
@@ -76,4 +77,19 @@ def test_a_cell_is_drawn_once_until_the_table_changes():
             sheet.show(COLUMNS, rows()[::-1])
             await pilot.pause()
             assert sheet._render_cell(0, 1, Style(), 10) is not first
+    asyncio.run(main())
+
+
+def test_new_rows_leave_the_sizes_datatable_would_find():
+    async def main():
+        app = Host(False)
+        async with app.run_test(size=(80, 12)) as pilot:
+            sheet = app.query_one(Sheet)
+            sheet.show(COLUMNS, rows())
+            await pilot.pause()
+            ours = (sheet.virtual_size, [c.get_render_width(sheet) for c in sheet.ordered_columns])
+            assert ours[0].height == len(KINDS) + 1 and ours[0].width == sum(ours[1])
+            DataTable._update_dimensions(sheet, list(sheet.rows))
+            assert (sheet.virtual_size,
+                    [c.get_render_width(sheet) for c in sheet.ordered_columns]) == ours
     asyncio.run(main())

@@ -282,6 +282,20 @@ class Sheet(DataTable):
         return CellText(text, style=styles.get(cell.kind, ""),
                         justify="right" if column.numeric else "left")
 
+    def _update_dimensions(self, new_rows) -> None:
+        """DataTable's, without measuring every cell of the new rows when no column takes its
+        width from them and no row its height (the sheet gives every column its width, every
+        row one line): ~9,000 cells for a sort of a 500-row sheet."""
+        if any(c.auto_width for c in self.columns.values()) or any(
+                self.rows[k].auto_height or self.rows[k].label is not None
+                for k in new_rows if k in self.rows):
+            super()._update_dimensions(new_rows)
+            return
+        width = sum(c.get_render_width(self) for c in self.columns.values())
+        self.virtual_size = Size(width + self._row_label_column_width,
+                                 self._total_row_height + (self.header_height
+                                                           if self.show_header else 0))
+
     def _render_cell(self, row_index: int, column_index: int, base_style: Style, width: int,
                      cursor: bool = False, hover: bool = False):
         """DataTable's rendering of a cell, made by hand for a one-line `CellText` (the pad, the
