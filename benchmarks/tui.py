@@ -11,12 +11,13 @@ same full repaint (the floor of any key on that screen; on a loaded machine ever
 the ratio to the floor much less).
 
 A key is marked against its target by the process's CPU time from the key to its screen
-repainted (median of the runs; the first press, which fills caches, beside it): the wall time
-adds the pilot's own waits for idleness (~4 sleeps of 20 ms: the floor's ~90 ms on an idle
-machine) and, on a shared machine, the wait for a core. Full collections of the cycle
-collector run on the app's idle tick, not inside a key (app/tui/heap.py); the cost of one on
-the heap the keys leave is printed after them. Run: python benchmarks/tui.py [--cycle PATH]
-[--keys-only] [--paper-only] [--runs N]
+repainted (median of the runs; the first press, which fills caches, beside it), the keys
+starting once the app has warmed up (app.warm_up, on its first idle tick). The wall time adds
+the pilot's own waits for idleness (~4 sleeps of 20 ms: the floor's ~90 ms on an idle machine)
+and, on a shared machine, the wait for a core. Full collections of the cycle collector run on
+the app's idle tick, not inside a key (app/tui/heap.py); the cost of one on the heap the keys
+leave is printed after them. Run: python benchmarks/tui.py [--cycle PATH] [--keys-only]
+[--paper-only] [--runs N]
 """
 
 from __future__ import annotations
@@ -106,7 +107,7 @@ def big_catalog(path: Path, n_pds: int = 1980, n_tr: int = 20) -> Path:
 async def edit_times(cycle: Path, catalog: Path, runs: int) -> tuple[float, float]:
     """Median edit → repaint: through the app's edit command, and the brute way."""
     from app.model.catalog import load_catalog
-    from app.model.catalog_edit import SetField, dump_document
+    from app.model.catalog_edit import SetField
     from app.tui.app import KaplaneApp
     from app.tui.screens.triage import TriageScreen
 
@@ -130,7 +131,7 @@ async def edit_times(cycle: Path, catalog: Path, runs: int) -> tuple[float, floa
             doc = dict(app.session.editor.doc)
             doc["pds"] = [dict(e) for e in doc["pds"]]
             doc["pds"][3]["tau_rated"] = f"{0.6 + 0.01 * k:.2f} N*m"
-            tmp.write_text(dump_document(doc))
+            tmp.write_text(yaml.safe_dump(doc, sort_keys=False, allow_unicode=True))
             cat = load_catalog(tmp)
             from app.engine.study import size_study
             size_study(app.session.cycle, cat, app.session.mode)
@@ -229,7 +230,9 @@ async def key_times(cycle: Path, catalog: Path, runs: int) -> tuple[list, list, 
             await asyncio.sleep(0.01)
         await app.workers.wait_for_complete()
         await pilot.pause()
-        await app.workers.wait_for_complete()  # the warm-up the first paint starts
+        while not app.warmed_up:  # as after a second or two reading the sheet: the warm-up
+            await asyncio.sleep(0.05)
+        await app.workers.wait_for_complete()
         await pilot.pause()
         for _ in range(runs):
             for i, (key, _, back) in enumerate(KEYS):

@@ -146,7 +146,14 @@ class KaplaneApp(App):
         self.load_study()
         self._collector = heap.IdleCollector()
         self._collector.start()
-        self.set_interval(heap.IDLE_TICK, self._collector.tick)
+        #: Whether the warm-up ran (on the first idle tick with a study on screen).
+        self.warmed_up = False
+        self.set_interval(heap.IDLE_TICK, self._idle_tick)
+
+    def _idle_tick(self) -> None:
+        if self._collector.tick() and self.session is not None and not self.warmed_up:
+            self.warmed_up = True
+            self.warm_up()
 
     def on_unmount(self) -> None:
         self._collector.stop()
@@ -194,7 +201,7 @@ class KaplaneApp(App):
         self.session = session
         self.switch_screen(TriageScreen())
         self._update_title()
-        self.call_after_refresh(self.warm_up)
+        self._collector.settle_when_idle()
         if self.measured is None:
             return
         from app.model.measurement import recorded_pair
@@ -209,8 +216,7 @@ class KaplaneApp(App):
     @work(thread=True, group="warm-up")
     def warm_up(self) -> None:
         """While the user reads the first sheet: import what the first ?, Enter, Ctrl+P, t and d
-        need (Rich's Markdown alone is ~100 ms) and build the help of both sheets; the study's
-        objects are frozen once it is done (`on_worker_state_changed`)."""
+        need (Rich's Markdown alone is ~100 ms) and build the help of both sheets."""
         from app.tui import commands  # noqa: F401 - imported for the palette's first opening
         from app.tui.screens import detail, figure_view  # noqa: F401 - likewise
         from app.tui.screens.feasibility import FeasibilityScreen
@@ -219,13 +225,6 @@ class KaplaneApp(App):
 
         for screen in (TriageScreen, FeasibilityScreen):
             help_renderable(screen)
-
-    def on_worker_state_changed(self, event) -> None:
-        from textual.worker import WorkerState
-
-        if event.worker.group == "warm-up" and event.state in (WorkerState.SUCCESS,
-                                                                WorkerState.ERROR):
-            heap.settle()
 
     def _read_layouts(self, session) -> None:
         """The sheets' layouts from the study file; a malformed one is told, and the sheets keep
@@ -257,10 +256,10 @@ class KaplaneApp(App):
                     screen.stale = True
 
     def _study_replaced(self) -> None:
-        """Redraw a study whose cycles or catalogue were replaced or added to; once drawn, its
-        objects are frozen out of the full collections (`heap.settle`)."""
+        """Redraw a study whose cycles or catalogue were replaced or added to; at the next idle
+        tick its objects are frozen out of the full collections (`heap.settle`)."""
         self.study_changed()
-        self.call_after_refresh(heap.settle)
+        self._collector.settle_when_idle()
 
     def every_variant(self):
         """(P,) whether each PDS serves every axis of every cycle variant (engine verdicts)."""

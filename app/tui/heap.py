@@ -5,8 +5,8 @@ A full collection walks every tracked object: the modules, Textual, the session 
 80,000-140,000 objects, 50-110 ms on this machine, and CPython runs one every 70,000 net
 allocations or so: every other key of a 2,000-entry study. So:
 
-- once a study is on screen, `settle` collects what is garbage then and freezes the rest
-  (`gc.freeze`): full collections walk only what was made since. Reference counting still
+- once a study is on screen (at the next idle tick), `settle` collects what is garbage then and
+  freezes the rest (`gc.freeze`): full collections walk only what was made since. Reference counting still
   frees a frozen object; only frozen objects that later become unreachable cycles stay, until
   the next `settle` (another study, catalogue or variant opened) unfreezes and collects them:
   at most one moment's worth.
@@ -39,11 +39,17 @@ def settle() -> None:
 
 class IdleCollector:
     """Full collections while the app is idle: `start` when the app starts, `tick` every
-    `IDLE_TICK` seconds, `stop` (CPython's thresholds back) when it ends."""
+    `IDLE_TICK` seconds, `stop` (CPython's thresholds back) when it ends; `settle_when_idle`
+    when a study is on screen (the settle waits for an idle tick too: it is a full collection
+    of everything, 50-100 ms)."""
 
     def __init__(self) -> None:
         self._thresholds = gc.get_threshold()
         self._cpu = time.process_time()
+        self._settle = False
+
+    def settle_when_idle(self) -> None:
+        self._settle = True
 
     def start(self) -> None:
         young, middle, _ = self._thresholds
@@ -51,14 +57,16 @@ class IdleCollector:
         self._cpu = time.process_time()
 
     def tick(self) -> bool:
-        """Collect if the last tick was idle and young collections promoted objects since the
-        last full one; whether it collected."""
-        busy = time.process_time() - self._cpu
-        collect = busy < IDLE_SHARE * IDLE_TICK and gc.get_count()[2] > 0
-        if collect:
+        """Whether the last tick was idle; if it was, settle if asked to, else collect if young
+        collections promoted objects since the last full collection."""
+        idle = time.process_time() - self._cpu < IDLE_SHARE * IDLE_TICK
+        if idle and self._settle:
+            settle()
+            self._settle = False
+        elif idle and gc.get_count()[2] > 0:
             gc.collect()
         self._cpu = time.process_time()
-        return collect
+        return idle
 
     def stop(self) -> None:
         gc.set_threshold(*self._thresholds)

@@ -1,6 +1,7 @@
 """`heap.settle`: what is garbage when it runs is collected, not frozen with the rest; a frozen
 cycle dropped later is reclaimed by the next settle; reference counting frees frozen objects.
-`heap.IdleCollector`: full collections on an idle tick, not on a busy one; thresholds restored."""
+`heap.IdleCollector`: full collections (or a settle, when asked) on an idle tick, not on a busy
+one; thresholds restored."""
 
 import gc
 import time
@@ -60,16 +61,17 @@ def test_full_collections_wait_for_an_idle_tick():
             pass
         assert not collector.tick() and ref() is not None
         assert collector.tick() and ref() is None  # an idle one collects
-        assert not collector.tick()  # nothing promoted since
+        gc.unfreeze()
+        collector.settle_when_idle()
+        assert collector.tick() and gc.get_freeze_count() > 0  # … or settles, when asked
     finally:
         collector.stop()
+        gc.unfreeze()
     assert gc.get_threshold() == before
 
 
 def test_the_app_warms_up_then_freezes_the_study(study):
     import asyncio
-
-    from driving import until
 
     from app.tui.app import KaplaneApp
     from app.tui.screens.feasibility import FeasibilityScreen
@@ -82,8 +84,12 @@ def test_the_app_warms_up_then_freezes_the_study(study):
         gc.unfreeze()
         help_renderable.cache_clear()
         app = KaplaneApp([study[0]], study[1])
-        async with app.run_test(size=(80, 24)) as pilot:
-            assert await until(pilot, lambda: gc.get_freeze_count() > 0)
+        async with app.run_test(size=(80, 24)):
+            deadline = time.monotonic() + 30
+            while not (app.warmed_up and gc.get_freeze_count() > 0):  # idle: no pilot repaints
+                assert time.monotonic() < deadline
+                await asyncio.sleep(0.1)
+            await app.workers.wait_for_complete()
             assert gc.get_threshold()[2] == heap.FULL_EVERY
             assert help_renderable.cache_info().currsize == 2
             assert help_renderable(TriageScreen) is help_renderable(TriageScreen)
