@@ -213,10 +213,13 @@ class KaplaneApp(App):
                            "recorded in the trace" if self.measured_pair
                            == recorded_pair(self.measured) else "--pds/--transmission")
 
-    @work(thread=True, group="warm-up")
+    @work(thread=True, group="warm-up", exit_on_error=False)
     def warm_up(self) -> None:
         """While the user reads the first sheet: import what the first ?, Enter, Ctrl+P, t and d
-        need (Rich's Markdown alone is ~100 ms) and build the help of both sheets."""
+        need (Rich's Markdown alone is ~100 ms), build the help of both sheets, and size the
+        study in the other efficiency mode (the engine's part of the first `m`: ~200 ms on
+        2,000 entries), handed to the session on the app's thread."""
+        from app.engine.study import size_study
         from app.tui import commands  # noqa: F401 - imported for the palette's first opening
         from app.tui.screens import detail, figure_view  # noqa: F401 - likewise
         from app.tui.screens.feasibility import FeasibilityScreen
@@ -225,6 +228,10 @@ class KaplaneApp(App):
 
         for screen in (TriageScreen, FeasibilityScreen):
             help_renderable(screen)
+        s = self.session
+        cycle, catalog = s.cycle, s.catalog
+        sizing = size_study(cycle, catalog, s.other_mode(), s.stats(cycle))
+        self.call_from_thread(s.keep, cycle, catalog, sizing)
 
     def _read_layouts(self, session) -> None:
         """The sheets' layouts from the study file; a malformed one is told, and the sheets keep

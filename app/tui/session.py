@@ -130,14 +130,25 @@ class Session:
         if key not in self._sizings:
             base = next((s for c, _, s in reversed(self._sizings.values())
                          if c is cycle and s.mode == self.mode), None)
-            sizing = (size_study(cycle, catalog, self.mode, self.stats(cycle)) if base is None
-                      else update_study(base, catalog))
-            result = (cycle, catalog, sizing)
-            pairs = len(catalog.pds) * len(catalog.transmissions) * len(cycle.axes)
-            while len(self._sizings) >= max(1, min(CACHE_SIZE, CACHE_PAIRS // max(pairs, 1))):
-                self._sizings.pop(next(iter(self._sizings)))
-            self._sizings[key] = result
+            self.keep(cycle, catalog, size_study(cycle, catalog, self.mode, self.stats(cycle))
+                      if base is None else update_study(base, catalog))
         return self._sizings[key][2]
+
+    def keep(self, cycle: LoadCycle, catalog, sizing) -> None:
+        """Keep `sizing` (of this cycle and catalogue, in its mode) among the recent results,
+        the oldest dropped first; a worker that sized the other efficiency mode ahead of `m`
+        hands its result here, on the app's thread."""
+        key = (id(cycle), id(catalog), sizing.mode)
+        if key in self._sizings:
+            return
+        pairs = len(catalog.pds) * len(catalog.transmissions) * len(cycle.axes)
+        while len(self._sizings) >= max(1, min(CACHE_SIZE, CACHE_PAIRS // max(pairs, 1))):
+            self._sizings.pop(next(iter(self._sizings)))
+        self._sizings[key] = (cycle, catalog, sizing)
+
+    def other_mode(self) -> str:
+        """The efficiency mode `m` switches to."""
+        return MODES[(MODES.index(self.mode) + 1) % len(MODES)]
 
     def stats(self, cycle: LoadCycle) -> tuple:
         """The engine's per-axis statistics of a cycle, computed once per cycle object (kept in
@@ -167,7 +178,7 @@ class Session:
         self.axis_index = min(self.axis_index, len(self.axis_names) - 1)
 
     def toggle_mode(self) -> None:
-        self.mode = MODES[(MODES.index(self.mode) + 1) % len(MODES)]
+        self.mode = self.other_mode()
 
     def toggle_ideal(self) -> None:
         self.ideal = not self.ideal

@@ -70,9 +70,12 @@ def test_full_collections_wait_for_an_idle_tick():
     assert gc.get_threshold() == before
 
 
-def test_the_app_warms_up_then_freezes_the_study(study):
+def test_the_app_warms_up_then_freezes_the_study(study, monkeypatch):
     import asyncio
 
+    import numpy as np
+
+    from app.engine.study import size_study
     from app.tui.app import KaplaneApp
     from app.tui.screens.feasibility import FeasibilityScreen
     from app.tui.screens.help import help_renderable
@@ -94,6 +97,19 @@ def test_the_app_warms_up_then_freezes_the_study(study):
             assert help_renderable.cache_info().currsize == 2
             assert help_renderable(TriageScreen) is help_renderable(TriageScreen)
             assert help_renderable(FeasibilityScreen) is not help_renderable(TriageScreen)
+            s = app.session
+            computed = []
+            monkeypatch.setattr("app.engine.study.size_study",
+                                lambda *a: computed.append(a) or size_study(*a))
+            s.toggle_mode()  # the warm-up sized the other mode: m computes nothing
+            ahead = s.sizing()
+            assert computed == [] and ahead.mode == s.mode == "paper"
+            fresh = size_study(s.cycle, s.catalog, "paper")
+            for a, b in zip(ahead.axes, fresh.axes, strict=True):
+                for ideal in (False, True):
+                    x, y = a.table(ideal), b.table(ideal)
+                    assert np.array_equal(x.worst, y.worst, equal_nan=True)
+                    assert np.array_equal(x.feasible, y.feasible)
     try:
         asyncio.run(main())
         assert gc.get_threshold() == before  # CPython's thresholds back when the app ends
