@@ -7,8 +7,8 @@ c(t) of the pair's power flow, E2, through which every load-side torque reaches 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from dataclasses import replace
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -18,25 +18,55 @@ from app.model.cycle import AxisCycle
 from app.model.measurement import PeriodicGrid
 
 
-@dataclass(frozen=True)
 class Signals:
     """The model's signals at the samples of a trace (unwrapped cycle times `u`), motor side;
-    `factor` is c(t), the efficiency factor a load-side torque passes through (1/η or η_r)."""
+    `factor` is c(t), the efficiency factor a load-side torque passes through (1/η or η_r).
+    What a fit does not ask for is never read: a lag's trial needs τ_model alone, not the speed,
+    acceleration, angle or load shares (each a pass over every sample)."""
 
-    u: np.ndarray
-    t: np.ndarray
-    omega_m: np.ndarray
-    alpha_m: np.ndarray
-    theta_m: np.ndarray
-    tau_model: np.ndarray
-    factor: np.ndarray
-    load_motoring: np.ndarray
-    load_braking: np.ndarray
-    payload: np.ndarray | None
-    static: np.ndarray | None
-    source: "CycleSignals"
-    #: Regressors already built on these signals, by (effect id, side, nonlinear values).
-    cache: dict = field(default_factory=dict, compare=False, repr=False)
+    def __init__(self, u: np.ndarray, t: np.ndarray, source: "CycleSignals", read,
+                 load: np.ndarray, motoring: np.ndarray, theta_measured: np.ndarray | None):
+        self.u, self.t, self.source = u, t, source
+        self._read, self._load, self._motoring = read, load, motoring
+        self._theta = theta_measured
+        self.factor = np.where(motoring, 1.0 / source.eta, source.eta_r)
+        #: Regressors already built on these signals, by (effect id, side, nonlinear values).
+        self.cache: dict = {}
+
+    @cached_property
+    def omega_m(self) -> np.ndarray:
+        return self._read(self.source.omega_m)
+
+    @cached_property
+    def alpha_m(self) -> np.ndarray:
+        return self._read(self.source.alpha_m)
+
+    @cached_property
+    def theta_m(self) -> np.ndarray:
+        """The measured motor angle when the trace has one, else the model's."""
+        return self.source.angle(self.u) if self._theta is None else self._theta
+
+    @cached_property
+    def tau_model(self) -> np.ndarray:
+        return self.factor * self._load + self._read(self.source.rest)
+
+    @cached_property
+    def load_motoring(self) -> np.ndarray:
+        return np.where(self._motoring, self._load, 0.0)
+
+    @cached_property
+    def load_braking(self) -> np.ndarray:
+        return np.where(self._motoring, 0.0, self._load)
+
+    @cached_property
+    def payload(self) -> np.ndarray | None:
+        payload = self._read(self.source.payload)
+        return None if payload is None else self.factor * payload
+
+    @cached_property
+    def static(self) -> np.ndarray | None:
+        static = self._read(self.source.static)
+        return None if static is None else self.factor * static
 
     @property
     def step(self) -> float:
@@ -127,26 +157,20 @@ class CycleSignals:
         """The signals at cycle times `u`; the motor angle is the measured one when given."""
         u = np.asarray(u, dtype=float)
         read = self.grid.reader(u)
-
-        if theta_measured is None:
-            period = self.grid.period
-            k = np.floor(u / period)
-            xe = np.append(self.grid.x, period)
-            theta = np.interp(u - k * period, xe, np.append(self.theta, self.theta_period))
-            theta = theta + k * self.theta_period
-        else:
-            theta = theta_measured
         load = read(self.load)
         motoring = np.ones(u.shape, dtype=bool)
         if self.mode == "power-flow":
             flow = load if self.flow_torque is None else read(self.flow_torque)
             motoring = flow * read(self.omega_l) >= 0
-        factor = np.where(motoring, 1.0 / self.eta, self.eta_r)
-        payload, static = read(self.payload), read(self.static)
-        return Signals(u, u if t is None else t, read(self.omega_m), read(self.alpha_m), theta,
-                       factor * load + read(self.rest), factor, np.where(motoring, load, 0.0),
-                       np.where(motoring, 0.0, load), None if payload is None else factor * payload,
-                       None if static is None else factor * static, self)
+        return Signals(u, u if t is None else t, self, read, load, motoring, theta_measured)
+
+    def angle(self, u: np.ndarray) -> np.ndarray:
+        """The model's motor angle at cycle times `u`, unwrapped over the periods."""
+        period = self.grid.period
+        k = np.floor(u / period)
+        xe = np.append(self.grid.x, period)
+        theta = np.interp(u - k * period, xe, np.append(self.theta, self.theta_period))
+        return theta + k * self.theta_period
 
     def resonance(self, f: float, zeta: float) -> np.ndarray:
         """(G − 1) α_m on a uniform grid of one period, G(s) = ω_r²/(s² + 2ζω_r s + ω_r²): the
