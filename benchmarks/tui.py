@@ -272,12 +272,13 @@ def main() -> None:
         for (key, what, _), t, c, g, f in zip(KEYS, medians, cpu, collector, first):
             mark = "ok" if c * 1e3 <= target else "SLOW"
             first_mark = "" if f * 1e3 <= target else " SLOW"
-            print(f"  {key:<14} {what:<22} CPU {c * 1e3:4.0f} ms  {mark:<4} (first {f * 1e3:4.0f} ms"
-                  f"{first_mark}; {g * 1e3:.0f} ms collecting cycles)  wall {t * 1e3:4.0f} ms"
-                  f" ×{t / floor:.1f} floor")
+            print(f"  {key:<14} {what:<22} CPU {c * 1e3:4.0f} ms  {mark:<4} (first "
+                  f"{f * 1e3:4.0f} ms{first_mark}; {g * 1e3:.0f} ms collecting cycles)  wall "
+                  f"{t * 1e3:4.0f} ms ×{t / floor:.1f} floor")
         print(f"  a full collection on the idle tick, after the keys: {idle * 1e3:.0f} ms CPU")
     palette = asyncio.run(palette_floor(args.runs))
-    print(f"ctrl+p floor: Textual's command palette on a bare Textual app {palette * 1e3:.0f} ms CPU")
+    print(f"ctrl+p floor: Textual's command palette on a bare Textual app "
+          f"{palette * 1e3:.0f} ms CPU")
     if args.keys_only:
         return
 

@@ -6,10 +6,10 @@ A full collection walks every tracked object: the modules, Textual, the session 
 allocations or so: every other key of a 2,000-entry study. So:
 
 - once a study is on screen (at the next idle tick), `settle` collects what is garbage then and
-  freezes the rest (`gc.freeze`): full collections walk only what was made since. Reference counting still
-  frees a frozen object; only frozen objects that later become unreachable cycles stay, until
-  the next `settle` (another study, catalogue or variant opened) unfreezes and collects them:
-  at most one moment's worth.
+  freezes the rest (`gc.freeze`): full collections walk only what was made since. Reference
+  counting still frees a frozen object; only frozen objects that later become unreachable
+  cycles stay, until the next `settle` (another study, catalogue or variant opened) unfreezes
+  and collects them: at most one moment's worth.
 - `IdleCollector` raises CPython's third threshold (full collections after `FULL_EVERY` young
   ones, not 10) and runs a full collection of the unfrozen objects when a tick of
   `IDLE_TICK` seconds passed with the process nearly idle. Young collections run as before
