@@ -13,8 +13,9 @@ allocations or so: every other key of a 2,000-entry study. So:
 - `IdleCollector` raises CPython's third threshold (full collections after `FULL_EVERY` young
   ones, not 10) and runs a full collection of the unfrozen objects when a tick of
   `IDLE_TICK` seconds passed with the process nearly idle. Young collections run as before
-  and free most cycles; what reaches the old generation waits at most until the user pauses
-  (or `FULL_EVERY` young collections, ~100 keys, if they never do).
+  and free most cycles; what reaches the old generation waits until the user pauses, or for
+  `FULL_EVERY` young collections if they never do (~50 keys of a 2,000-entry study: ~35 MB of
+  garbage, then a 200-400 ms collection; 1,000 let ~400 MB gather).
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import gc
 import time
 
 #: Young (generation 1) collections between automatic full ones (CPython's default: 10).
-FULL_EVERY = 1000
+FULL_EVERY = 100
 #: Seconds between looks at whether the app is idle.
 IDLE_TICK = 1.0
 #: The share of a tick's wall time the process may have used on the CPU and count as idle.
