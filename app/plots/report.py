@@ -260,6 +260,7 @@ def report_document(sizing: Sizing, inputs: tuple[InputFile, ...],
     details = chosen_details(sizing, chosen)
     curves = curves_table(sizing, chosen, details)
     notes = warnings(sizing, chosen, details)
+    del details  # per-sample arrays (140 MB of an hour at 1 kHz): gone before the figures' own
     if notes:
         choice_text += f" {len(notes)} warning{'s' if len(notes) > 1 else ''} on the last page."
     sections = [
