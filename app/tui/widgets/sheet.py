@@ -38,11 +38,11 @@ WIDTH_STEP = 2
 
 
 class CellText:
-    """A cell's text, style and justification, made a rich `Text` only when drawn (the table
-    draws the cells in view): one object a cell, not a `Text`'s three for the cycle collector
-    to walk. It has no `__rich_measure__`: every column is given its width (its widest text,
-    as Textual finds it), and Textual's DataTable measures each cell of each new row unless
-    it cannot (~17 µs a cell, 150 ms for the 9,000 cells of a 500-row sheet)."""
+    """A cell's text, style and justification: one object a cell, not a `Text`'s three for the
+    cycle collector to walk. The sheet draws it by hand (`Sheet._render_cell`); as a Rich
+    renderable it is a `Text` made when drawn. It has no `__rich_measure__`: every column is
+    given its width (its widest text, as Textual finds it), and the sheet does not have
+    Textual measure the cells of new rows (`Sheet._update_dimensions`)."""
 
     __slots__ = ("text", "style", "justify")
 
