@@ -38,58 +38,54 @@ class Host(App):
         yield Sheet(id="sheet")
 
 
-def test_hand_drawn_cells_are_datatables_own():
-    async def main(monochrome: bool) -> int:
+def on_sheet(scenario, monochrome: bool = False):
+    """`scenario(sheet, pilot)` on a sheet showing `rows()`; what it returns."""
+    async def main():
         app = Host(monochrome)
-        compared = 0
         async with app.run_test(size=(80, 12)) as pilot:
             sheet = app.query_one(Sheet)
             sheet.show(COLUMNS, rows())
             await pilot.pause()
-            for r in range(len(KINDS)):
-                for c, column in enumerate(sheet.ordered_columns):
-                    natural = column.get_render_width(sheet)
-                    for width in (natural, natural + 3, 4, 3, 2, 1):
-                        for base in (Style(), Style(bgcolor="#202020", color="#e0e0e0")):
-                            for cursor, hover in ((False, False), (True, False), (False, True)):
-                                sheet._cell_render_cache.clear()
-                                fast = sheet._render_cell(r, c, base, width, cursor, hover)
-                                sheet._cell_render_cache.clear()
-                                slow = DataTable._render_cell(sheet, r, c, base, width,
-                                                              cursor, hover)
-                                assert fast == slow, (r, c, width, cursor, hover, monochrome)
-                                compared += 1
+            return await scenario(sheet, pilot)
+    return asyncio.run(main())
+
+
+def test_hand_drawn_cells_are_datatables_own():
+    async def compare(sheet, pilot) -> int:
+        compared = 0
+        for r in range(len(KINDS)):
+            for c, column in enumerate(sheet.ordered_columns):
+                natural = column.get_render_width(sheet)
+                for width in (natural, natural + 3, 4, 3, 2, 1):
+                    for base in (Style(), Style(bgcolor="#202020", color="#e0e0e0")):
+                        for cursor, hover in ((False, False), (True, False), (False, True)):
+                            sheet._cell_render_cache.clear()
+                            fast = sheet._render_cell(r, c, base, width, cursor, hover)
+                            sheet._cell_render_cache.clear()
+                            slow = DataTable._render_cell(sheet, r, c, base, width, cursor, hover)
+                            assert fast == slow, (r, c, width, cursor, hover, sheet.app.monochrome)
+                            compared += 1
         return compared
 
     for monochrome in (False, True):
-        assert asyncio.run(main(monochrome)) == len(KINDS) * len(COLUMNS) * 6 * 2 * 3
+        assert on_sheet(compare, monochrome) == len(KINDS) * len(COLUMNS) * 6 * 2 * 3
 
 
 def test_a_cell_is_drawn_once_until_the_table_changes():
-    async def main():
-        app = Host(False)
-        async with app.run_test(size=(80, 12)) as pilot:
-            sheet = app.query_one(Sheet)
-            sheet.show(COLUMNS, rows())
-            await pilot.pause()
-            first = sheet._render_cell(0, 1, Style(), 10)
-            assert sheet._render_cell(0, 1, Style(), 10) is first
-            sheet.show(COLUMNS, rows()[::-1])
-            await pilot.pause()
-            assert sheet._render_cell(0, 1, Style(), 10) is not first
-    asyncio.run(main())
+    async def scenario(sheet, pilot):
+        first = sheet._render_cell(0, 1, Style(), 10)
+        assert sheet._render_cell(0, 1, Style(), 10) is first
+        sheet.show(COLUMNS, rows()[::-1])
+        await pilot.pause()
+        assert sheet._render_cell(0, 1, Style(), 10) is not first
+    on_sheet(scenario)
 
 
 def test_new_rows_leave_the_sizes_datatable_would_find():
-    async def main():
-        app = Host(False)
-        async with app.run_test(size=(80, 12)) as pilot:
-            sheet = app.query_one(Sheet)
-            sheet.show(COLUMNS, rows())
-            await pilot.pause()
-            ours = (sheet.virtual_size, [c.get_render_width(sheet) for c in sheet.ordered_columns])
-            assert ours[0].height == len(KINDS) + 1 and ours[0].width == sum(ours[1])
-            DataTable._update_dimensions(sheet, list(sheet.rows))
-            assert (sheet.virtual_size,
-                    [c.get_render_width(sheet) for c in sheet.ordered_columns]) == ours
-    asyncio.run(main())
+    async def scenario(sheet, pilot):
+        ours = (sheet.virtual_size, [c.get_render_width(sheet) for c in sheet.ordered_columns])
+        assert ours[0].height == len(KINDS) + 1 and ours[0].width == sum(ours[1])
+        DataTable._update_dimensions(sheet, list(sheet.rows))
+        assert (sheet.virtual_size,
+                [c.get_render_width(sheet) for c in sheet.ordered_columns]) == ours
+    on_sheet(scenario)
