@@ -216,22 +216,27 @@ class KaplaneApp(App):
     @work(thread=True, group="warm-up", exit_on_error=False)
     def warm_up(self) -> None:
         """While the user reads the first sheet: import what the first ?, Enter, Ctrl+P, t and d
-        need (Rich's Markdown alone is ~100 ms), build the help of both sheets, and size the
+        need (Rich's Markdown alone is ~100 ms), build the help of both sheets, size the
         study in the other efficiency mode (the engine's part of the first `m`: ~200 ms on
-        2,000 entries), handed to the session on the app's thread."""
+        2,000 entries), handed to the session on the app's thread, and build the triage rows
+        the first `m` and the first `i` show (~500 ms each on 10,000 entries)."""
         from app.engine.study import size_study
         from app.tui import commands  # noqa: F401 - imported for the palette's first opening
         from app.tui.screens import detail, figure_view  # noqa: F401 - likewise
         from app.tui.screens.feasibility import FeasibilityScreen
         from app.tui.screens.help import help_renderable
         from app.tui.screens.triage import TriageScreen
+        from app.tui.sheets import triage_rows
 
         for screen in (TriageScreen, FeasibilityScreen):
             help_renderable(screen)
         s = self.session
-        cycle, catalog = s.cycle, s.catalog
+        cycle, catalog, ideal, current = s.cycle, s.catalog, s.ideal, s.sizing()
         sizing = size_study(cycle, catalog, s.other_mode(), s.stats(cycle))
         self.call_from_thread(s.keep, cycle, catalog, sizing)
+        if len(s.variants) == 1:  # more variants: the rows depend on all of them
+            triage_rows(sizing, ideal)
+            triage_rows(current, not ideal)
 
     def _read_layouts(self, session) -> None:
         """The sheets' layouts from the study file; a malformed one is told, and the sheets keep

@@ -19,8 +19,11 @@ MODES = ("power-flow", "paper")
 #: Engine results kept for recent (cycle, catalogue, mode) combinations: undo is instant.
 CACHE_SIZE = 32
 #: ... and at most this many pairs × axes over all kept results (a pair costs ~400 bytes):
-#: a 2,000-entry catalogue keeps a few, not 32 × 50 MB.
+#: a 2,000-entry catalogue keeps a few, not 32 × 50 MB; but never fewer than `CACHE_MIN`.
 CACHE_PAIRS = 500_000
+#: Results always kept: both efficiency modes' of a 10,000-entry catalogue, so `m` and `m` back
+#: size nothing again (the triage rows' memo keeps up to four sizings alive in any case).
+CACHE_MIN = 2
 
 
 @dataclass(frozen=True)
@@ -142,7 +145,7 @@ class Session:
         if key in self._sizings:
             return
         pairs = len(catalog.pds) * len(catalog.transmissions) * len(cycle.axes)
-        while len(self._sizings) >= max(1, min(CACHE_SIZE, CACHE_PAIRS // max(pairs, 1))):
+        while len(self._sizings) >= max(CACHE_MIN, min(CACHE_SIZE, CACHE_PAIRS // max(pairs, 1))):
             self._sizings.pop(next(iter(self._sizings)))
         self._sizings[key] = (cycle, catalog, sizing)
 

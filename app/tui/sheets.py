@@ -9,6 +9,7 @@ Pure Python, no Textual: tests read these rows directly.
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass
 from functools import cache
 from typing import TYPE_CHECKING, NamedTuple
@@ -120,16 +121,19 @@ def ratio_range_text(lo: float, hi: float) -> str:
     return "—" if not (math.isfinite(lo) and math.isfinite(hi)) else f"{lo:.3g}–{hi:.3g}"
 
 
-#: The triage rows of the last call, by everything a row shows: the rows of entries whose
-#: numbers did not change (all but the edited one) are reused, so an edit of a 2,000-entry
-#: catalogue builds one row, not 2,000, and leaves the garbage collector little to scan. A row
-#: is a function of its key, so reusing it cannot change what the sheet shows.
+#: The triage rows of the last build of each (columns, mode, ideal or real), the latest last, by
+#: everything a row shows: the rows of entries whose numbers did not change (all but the edited
+#: one) are reused, so an edit of a 2,000-entry catalogue builds one row, not 2,000, and leaves
+#: the garbage collector little to scan, even when the warm-up built the other mode's rows since.
+#: A row is a function of its key, so reusing it cannot change what the sheet shows.
 _LAST_TRIAGE: dict[tuple, dict[tuple, Row]] = {}
 #: The rows of the last few (sizing, ideal or real, cycle variants) asked for, the sizing kept in
 #: the value so its id stays unique: rows are a function of the three, and m, i, the axis keys
 #: and the pairs filter come back to the same few (no 2,000 rows built again at each m).
 _TRIAGE_MEMO: dict[tuple, tuple[object, list[Row]]] = {}
 TRIAGE_MEMO_SIZE = 4
+#: Held while rows are built or looked up: the app's warm-up thread builds some ahead of `m`/`i`.
+_TRIAGE_LOCK = threading.Lock()
 #: Widest a PDS name is shown: the frozen id and name leave most of an 80-column terminal to the
 #: columns that scroll.
 NAME_WIDTH = 18
@@ -142,11 +146,12 @@ def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) ->
     """`build_triage_rows`, built once for the last few sizings asked for."""
     key = (id(sizing), bool(ideal),
            None if every_variant is None else tuple(every_variant.tolist()))
-    if key not in _TRIAGE_MEMO:
-        while len(_TRIAGE_MEMO) >= TRIAGE_MEMO_SIZE:
-            _TRIAGE_MEMO.pop(next(iter(_TRIAGE_MEMO)))
-        _TRIAGE_MEMO[key] = (sizing, build_triage_rows(sizing, ideal, every_variant))
-    return list(_TRIAGE_MEMO[key][1])
+    with _TRIAGE_LOCK:
+        if key not in _TRIAGE_MEMO:
+            while len(_TRIAGE_MEMO) >= TRIAGE_MEMO_SIZE:
+                _TRIAGE_MEMO.pop(next(iter(_TRIAGE_MEMO)))
+            _TRIAGE_MEMO[key] = (sizing, build_triage_rows(sizing, ideal, every_variant))
+        return list(_TRIAGE_MEMO[key][1])
 
 
 def build_triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) -> list[Row]:
@@ -177,9 +182,11 @@ def build_triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = No
         per_axis.append((a.name, lo.tolist(), hi.tolist(), start.tolist(), end.tolist(),
                          worst.tolist(), served.tolist(), [tuple(k) for k in keys.tolist()]))
     variants = None if every_variant is None else every_variant.tolist()
-    context = (tuple(names), tuple(a.name for a in sizing.axes), variants is None)
-    reusable = _LAST_TRIAGE.get(context, {})
-    before = {row.pds: row.cells for row in reusable.values()}
+    context = (tuple(names), tuple(a.name for a in sizing.axes), variants is None,
+               sizing.mode, bool(ideal))
+    # a row of the latest build (whose cells the new rows share) or of the last one alike
+    latest, alike = next(reversed(_LAST_TRIAGE.values()), {}), _LAST_TRIAGE.get(context, {})
+    before = {row.pds: row.cells for row in latest.values()}
     built: dict[tuple, Row] = {}
     inside = _ratios_inside_text(names)
     rows = []
@@ -196,12 +203,14 @@ def build_triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = No
                *[str(pds.raw.get(f)) for f, _ in TRIAGE_FIELDS],
                *[getattr(pds, attr) for _, attr in TRIAGE_FIELDS],
                *[axis[7][p] for axis in per_axis])
-        row = reusable.get(key)
+        row = latest.get(key) or alike.get(key)
         if row is None:
             row = _triage_row(p, pds, per_axis, inside, every[p], variant, why, before.get(p))
         built[key] = row
         rows.append(row)
-    _LAST_TRIAGE.clear()
+    _LAST_TRIAGE.pop(context, None)
+    while len(_LAST_TRIAGE) >= TRIAGE_MEMO_SIZE:
+        _LAST_TRIAGE.pop(next(iter(_LAST_TRIAGE)))
     _LAST_TRIAGE[context] = built
     return rows
 

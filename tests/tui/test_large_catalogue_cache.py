@@ -1,0 +1,42 @@
+"""A catalogue too large for the session's pair budget still keeps both efficiency modes' sizings
+(`m` and back size nothing again), and the triage rows of another mode or of the ideal
+transmissions, built in between (as the warm-up does), do not stop an edit reusing the rows of
+the entries it did not touch; what the sheet shows equals rows built from nothing."""
+
+from app.model.catalog_edit import SetField
+from app.tui import session as session_module
+from app.tui import sheets
+from app.tui.session import Session
+from tests.tui.test_triage_reuse import fresh_rows, shown
+
+
+def test_both_modes_are_kept_when_one_sizing_exceeds_the_pair_budget(study, monkeypatch):
+    monkeypatch.setattr(session_module, "CACHE_PAIRS", 1)  # as 10,000 x 20 x 3 axes does
+    cycle, catalog = study
+    s = Session.open([cycle], catalog)
+    first = s.sizing()
+    s.toggle_mode()
+    other = s.sizing()
+    s.toggle_mode()
+    assert s.sizing() is first
+    s.toggle_mode()
+    assert s.sizing() is other and other.mode != first.mode
+    s.toggle_mode()
+    s.apply(SetField("pds", 2, "tau_rated", "0.30 N*m"))
+    edited = s.sizing()
+    assert edited is not first and len(s._sizings) == session_module.CACHE_MIN
+
+
+def test_an_edit_reuses_the_rows_after_other_rows_were_built(study):
+    cycle, catalog = study
+    s = Session.open([cycle], catalog)
+    before = sheets.triage_rows(s.sizing(), False)
+    s.toggle_mode()
+    sheets.triage_rows(s.sizing(), False)  # the warm-up: the other mode's rows ...
+    s.toggle_mode()
+    sheets.triage_rows(s.sizing(), True)  # ... and the ideal transmissions'
+    s.apply(SetField("pds", 2, "tau_rated", "0.30 N*m"))
+    after = sheets.triage_rows(s.sizing(), False)
+    assert [a is b for a, b in zip(before, after)] == [True, True, False, True, True]
+    assert shown(after) == shown(fresh_rows(s.sizing(), False))
+    assert after[2].cells["tau_rated"].text == "0.30 N*m"
