@@ -7,12 +7,13 @@ K–A figures key the PDS points by PDS id and the ratio points by transmission 
 
 from __future__ import annotations
 
+from app.tui.memo import SizingMemo
 
-#: The K–A figures of the last few (sizing, axis, PDS, transmission) drawn, the sizing kept in the
-#: value so its id stays unique: a figure is a function of the four, and the same figure object
-#: lets the plot keep what it drew (Enter on the same PDS again, the cursor back on a row).
-_KA_MEMO: dict[tuple, tuple[object, object]] = {}
 KA_MEMO_SIZE = 16
+#: The K–A figures of the last few (sizing, axis, PDS, transmission) drawn, while the session keeps
+#: the sizing: a figure is a function of the four, and the same figure object lets the plot keep
+#: what it drew (Enter on the same PDS again, the cursor back on a row).
+_KA_MEMO = SizingMemo(KA_MEMO_SIZE)
 
 
 def ka_figure(session, pds: int | None, transmission: int | None = None):
@@ -23,12 +24,8 @@ def ka_figure(session, pds: int | None, transmission: int | None = None):
     cat, sizing = session.catalog, session.sizing()
     pds_id = None if pds is None else cat.pds[pds].id
     tr_id = None if transmission is None or pds is None else cat.transmissions[transmission].id
-    key = (id(sizing), session.axis_name, pds_id, tr_id)
-    if key not in _KA_MEMO:
-        while len(_KA_MEMO) >= KA_MEMO_SIZE:
-            _KA_MEMO.pop(next(iter(_KA_MEMO)))
-        _KA_MEMO[key] = (sizing, build(sizing, (session.axis_name,), pds_id, tr_id))
-    return _KA_MEMO[key][1]
+    return _KA_MEMO.get(sizing, (session.axis_name, pds_id, tr_id),
+                        lambda: build(sizing, (session.axis_name,), pds_id, tr_id))
 
 
 def pds_key(session, p: int) -> str:

@@ -16,6 +16,8 @@ from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
+from app.tui.memo import SizingMemo
+
 if TYPE_CHECKING:
     from app.tui.filter_expr import Expression
 
@@ -127,11 +129,11 @@ def ratio_range_text(lo: float, hi: float) -> str:
 #: the garbage collector little to scan, even when the warm-up built the other mode's rows since.
 #: A row is a function of its key, so reusing it cannot change what the sheet shows.
 _LAST_TRIAGE: dict[tuple, dict[tuple, Row]] = {}
-#: The rows of the last few (sizing, ideal or real, cycle variants) asked for, the sizing kept in
-#: the value so its id stays unique: rows are a function of the three, and m, i, the axis keys
-#: and the pairs filter come back to the same few (no 2,000 rows built again at each m).
-_TRIAGE_MEMO: dict[tuple, tuple[object, list[Row]]] = {}
 TRIAGE_MEMO_SIZE = 4
+#: The rows of the last few (sizing, ideal or real, cycle variants) asked for, while the session
+#: keeps the sizing: rows are a function of the three, and m, i, the axis keys and the pairs
+#: filter come back to the same few (no 2,000 rows built again at each m).
+_TRIAGE_MEMO = SizingMemo(TRIAGE_MEMO_SIZE)
 #: Held while rows are built or looked up: the app's warm-up thread builds some ahead of `m`/`i`.
 _TRIAGE_LOCK = threading.Lock()
 #: Widest a PDS name is shown: the frozen id and name leave most of an 80-column terminal to the
@@ -144,14 +146,10 @@ TRIAGE_FIELDS = (("tau_rated", "tau_rated"), ("tau_max", "tau_max"), ("J_m", "j_
 
 def triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) -> list[Row]:
     """`build_triage_rows`, built once for the last few sizings asked for."""
-    key = (id(sizing), bool(ideal),
-           None if every_variant is None else tuple(every_variant.tolist()))
+    key = (bool(ideal), None if every_variant is None else tuple(every_variant.tolist()))
     with _TRIAGE_LOCK:
-        if key not in _TRIAGE_MEMO:
-            while len(_TRIAGE_MEMO) >= TRIAGE_MEMO_SIZE:
-                _TRIAGE_MEMO.pop(next(iter(_TRIAGE_MEMO)))
-            _TRIAGE_MEMO[key] = (sizing, build_triage_rows(sizing, ideal, every_variant))
-        return list(_TRIAGE_MEMO[key][1])
+        return list(_TRIAGE_MEMO.get(sizing, key, lambda: build_triage_rows(sizing, ideal,
+                                                                             every_variant)))
 
 
 def build_triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = None) -> list[Row]:

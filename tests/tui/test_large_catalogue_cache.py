@@ -40,3 +40,28 @@ def test_an_edit_reuses_the_rows_after_other_rows_were_built(study):
     assert [a is b for a, b in zip(before, after)] == [True, True, False, True, True]
     assert shown(after) == shown(fresh_rows(s.sizing(), False))
     assert after[2].cells["tau_rated"].text == "0.30 N*m"
+
+
+def test_a_sizing_memo_keeps_no_sizing_alive_and_builds_once_while_it_lives():
+    import gc
+    import weakref
+
+    from app.tui.memo import SizingMemo
+
+    class Sizing:  # stands for the engine's (any object a weak reference can name)
+        pass
+
+    memo, built = SizingMemo(2), []
+    a, b = Sizing(), Sizing()
+    assert memo.get(a, ("x",), lambda: built.append("a") or "A") == "A"
+    assert memo.get(a, ("x",), lambda: built.append("a again") or "?") == "A"
+    assert memo.get(b, ("x",), lambda: built.append("b") or "B") == "B"
+    gone = weakref.ref(a)
+    del a
+    gc.collect()
+    assert gone() is None and len(memo) == 1  # a's entry went with it
+    memo.get(b, ("y",), lambda: "B2")
+    c = Sizing()
+    memo.get(c, ("x",), lambda: "C")  # full: the oldest (b, x) goes
+    assert built == ["a", "b"] and len(memo) == 2
+    assert memo.get(b, ("x",), lambda: "B rebuilt") == "B rebuilt"
