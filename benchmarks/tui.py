@@ -16,8 +16,9 @@ starting once the app has warmed up (app.warm_up, on its first idle tick). The w
 the pilot's own waits for idleness (~4 sleeps of 20 ms: the floor's ~90 ms on an idle machine)
 and, on a shared machine, the wait for a core. Full collections of the cycle collector run on
 the app's idle tick, not inside a key (app/tui/heap.py); the cost of one on the heap the keys
-leave is printed after them. Run: python benchmarks/tui.py [--cycle PATH] [--keys-only]
-[--paper-only] [--runs N]
+leave is printed after them. `--entries N` adds a third catalogue, N PDS × 20 gearboxes (issue
+12: 10,000), to the same 300 ms target. Run: python benchmarks/tui.py [--cycle PATH]
+[--keys-only] [--paper-only] [--entries N] [--runs N]
 """
 
 from __future__ import annotations
@@ -256,14 +257,20 @@ def main() -> None:
     parser.add_argument("--keys-only", action="store_true", help="time the keys only")
     parser.add_argument("--paper-only", action="store_true",
                         help="the paper catalogue only (not the 2,000 entries)")
+    parser.add_argument("--entries", type=int, metavar="N",
+                        help="also a catalogue of N PDS x 20 gearboxes (e.g. 10000)")
     args = parser.parse_args()
     cycle = Path(args.cycle)
     if not cycle.exists():
         sys.exit(f"no cycle at {cycle}: generate it (kaplane cycle ...) or pass --cycle PATH")
 
-    big = big_catalog(Path(tempfile.mkdtemp()) / "big.yaml")
-    catalogs = (("paper catalogue", DEFAULT_CATALOG, 100), ("2,000 entries", big, 300))
-    catalogs = catalogs[:1] if args.paper_only else catalogs
+    folder = Path(tempfile.mkdtemp())
+    catalogs = [("paper catalogue", DEFAULT_CATALOG, 100)]
+    if not args.paper_only:
+        catalogs.append(("2,000 entries", big_catalog(folder / "big.yaml"), 300))
+    if args.entries:
+        catalogs.append((f"{args.entries:,} PDS x 20 gearboxes",
+                         big_catalog(folder / "large.yaml", args.entries, 20), 300))
     for label, catalog, target in catalogs:
         medians, cpu, collector, first, floor, idle = asyncio.run(
             key_times(cycle, catalog, args.runs))
