@@ -123,12 +123,13 @@ def ratio_range_text(lo: float, hi: float) -> str:
     return "—" if not (math.isfinite(lo) and math.isfinite(hi)) else f"{lo:.3g}–{hi:.3g}"
 
 
-#: The triage rows of the last build of each (columns, mode, ideal or real), the latest last, by
-#: everything a row shows: the rows of entries whose numbers did not change (all but the edited
-#: one) are reused, so an edit of a 2,000-entry catalogue builds one row, not 2,000, and leaves
-#: the garbage collector little to scan, even when the warm-up built the other mode's rows since.
-#: A row is a function of its key, so reusing it cannot change what the sheet shows.
-_LAST_TRIAGE: dict[tuple, dict[tuple, Row]] = {}
+#: The triage rows of the last build of each (columns, mode, ideal or real), the latest last, per
+#: PDS as (what the row shows, its catalogue entry, the row): the rows of entries whose numbers
+#: did not change (all but the edited one) are reused, so an edit of a 2,000-entry catalogue
+#: builds one row, not 2,000, and leaves the garbage collector little to scan, even when the
+#: warm-up built the other mode's rows since. A row is a function of its PDS's place, entry and
+#: numbers, so reusing it cannot change what the sheet shows.
+_LAST_TRIAGE: dict[tuple, list[tuple[tuple, object, Row]]] = {}
 TRIAGE_MEMO_SIZE = 4
 #: The rows of the last few (sizing, ideal or real, cycle variants) asked for, while the session
 #: keeps the sizing: rows are a function of the three, and m, i, the axis keys and the pairs
@@ -166,7 +167,7 @@ def build_triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = No
     # on an axis are ratios[start:end]
     spans = [ratio_spans(a) for a in sizing.axes]
     names = [f"{r:g}" for r in spans[0][0]] if spans else []
-    per_axis = []
+    per_axis, numbers = [], []
     for a, (_, start, end) in zip(sizing.axes, spans):
         table = a.table(ideal)
         best = best_margins(table)
@@ -174,21 +175,23 @@ def build_triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = No
         failing = np.max(np.where(np.isnan(table.worst), -np.inf, table.worst), axis=1,
                          initial=-np.inf)
         lo, hi, worst = a.pds.ratio_min, a.pds.ratio_max, np.where(served, best, failing)
-        # NaN (never equal to itself) as -1 in the keys: ratios and margins are not negative
-        keys = np.column_stack([np.where(np.isnan(v), -1.0, v) for v in (lo, hi, start, end,
-                                                                           worst, served)])
+        numbers += [lo, hi, start, end, worst, served]
         per_axis.append((a.name, lo.tolist(), hi.tolist(), start.tolist(), end.tolist(),
-                         worst.tolist(), served.tolist(), [tuple(k) for k in keys.tolist()]))
+                         worst.tolist(), served.tolist()))
+    # per PDS, what its row shows of every axis; NaN (never equal to itself) as -1: ratios and
+    # margins are not negative
+    matrix = (np.column_stack([np.where(np.isnan(v), -1.0, v) for v in numbers]) if numbers
+              else np.empty((len(cat.pds), 0)))
+    shown = map(tuple, matrix.tolist())
     variants = None if every_variant is None else every_variant.tolist()
     context = (tuple(names), tuple(a.name for a in sizing.axes), variants is None,
                sizing.mode, bool(ideal))
     # a row of the latest build (whose cells the new rows share) or of the last one alike
-    latest, alike = next(reversed(_LAST_TRIAGE.values()), {}), _LAST_TRIAGE.get(context, {})
-    before = {row.pds: row.cells for row in latest.values()}
-    built: dict[tuple, Row] = {}
+    latest, alike = next(reversed(_LAST_TRIAGE.values()), []), _LAST_TRIAGE.get(context, [])
+    built: list[tuple[tuple, object, Row]] = []
     inside = _ratios_inside_text(names)
     rows = []
-    for p, pds in enumerate(cat.pds):
+    for p, pds, axes in zip(range(len(cat.pds)), cat.pds, shown):
         why = ""
         if not every[p]:
             for name, *_ in per_axis:
@@ -197,15 +200,17 @@ def build_triage_rows(sizing, ideal: bool, every_variant: np.ndarray | None = No
                     why = f"{name}: {reason}"
                     break
         variant = None if variants is None else variants[p]
-        key = (p, pds.id, pds.name, every[p], variant, why,
-               *[str(pds.raw.get(f)) for f, _ in TRIAGE_FIELDS],
-               *[getattr(pds, attr) for _, attr in TRIAGE_FIELDS],
-               *[axis[7][p] for axis in per_axis])
-        row = latest.get(key) or alike.get(key)
-        if row is None:
-            row = _triage_row(p, pds, per_axis, inside, every[p], variant, why, before.get(p))
-        built[key] = row
-        rows.append(row)
+        # what the row shows besides its catalogue entry (frozen), which is compared by
+        # identity: an edit leaves the other entries the same objects
+        key = (every[p], variant, why, axes)
+        old = latest[p] if p < len(latest) else None
+        kept = next((k for k in (old, alike[p] if p < len(alike) else None)
+                     if k is not None and k[1] is pds and k[0] == key), None)
+        if kept is None:
+            kept = (key, pds, _triage_row(p, pds, per_axis, inside, every[p], variant, why,
+                                          None if old is None else old[2].cells))
+        built.append(kept)
+        rows.append(kept[2])
     _LAST_TRIAGE.pop(context, None)
     while len(_LAST_TRIAGE) >= TRIAGE_MEMO_SIZE:
         _LAST_TRIAGE.pop(next(iter(_LAST_TRIAGE)))
@@ -220,7 +225,7 @@ def _triage_row(p: int, pds, per_axis, inside, every: bool, variant: bool | None
     not 35,000 new ones that the cycle collector walks again and again (100 ms a key)."""
     cells: dict[str, Cell] = {"pds": Cell(pds.id, pds.id),
                               "name": Cell(pds.name, pds.name or "—")}
-    for name, lo, hi, start, end, worst, served, _ in per_axis:
+    for name, lo, hi, start, end, worst, served in per_axis:
         cells[f"{name}.range"] = Cell(lo[p] if lo[p] == lo[p] else math.inf,
                                       ratio_range_text(lo[p], hi[p]))
         cells[f"{name}.ratios"] = Cell(end[p] - start[p], inside(start[p], end[p]))
