@@ -148,12 +148,22 @@ class KaplaneApp(App):
         self._collector.start()
         #: Whether the warm-up ran (on the first idle tick with a study on screen).
         self.warmed_up = False
+        #: Whether the study changed since the other mode's sizing and rows were last prepared.
+        self._ahead = True
         self.set_interval(heap.IDLE_TICK, self._idle_tick)
 
     def _idle_tick(self) -> None:
-        if self._collector.tick() and self.session is not None and not self.warmed_up:
-            self.warmed_up = True
+        if not self._collector.tick() or self.session is None:
+            return
+        if not self.warmed_up:
+            self.warmed_up, self._ahead = True, False
             self.warm_up()
+        elif self._ahead:
+            self._ahead = False
+            s = self.session
+            mode = s.other_mode()
+            self.prepare_ahead(s.cycle, s.catalog, mode, s.ideal, s.sizing(),
+                               s.latest(s.cycle, mode, s.catalog), s.latest(s.cycle, mode))
 
     def on_unmount(self) -> None:
         self._collector.stop()
@@ -226,7 +236,6 @@ class KaplaneApp(App):
         from app.tui.screens.feasibility import FeasibilityScreen
         from app.tui.screens.help import help_renderable
         from app.tui.screens.triage import TriageScreen
-        from app.tui.sheets import triage_rows
 
         for screen in (TriageScreen, FeasibilityScreen):
             help_renderable(screen)
@@ -234,8 +243,31 @@ class KaplaneApp(App):
         cycle, catalog, ideal, current = s.cycle, s.catalog, s.ideal, s.sizing()
         sizing = size_study(cycle, catalog, s.other_mode(), s.stats(cycle))
         self.call_from_thread(s.keep, cycle, catalog, sizing)
-        if len(s.variants) == 1:  # more variants: the rows depend on all of them
-            triage_rows(sizing, ideal)
+        self._rows_ahead(current, sizing, ideal)
+
+    @work(thread=True, group="warm-up", exit_on_error=False)
+    def prepare_ahead(self, cycle, catalog, mode: str, ideal: bool, current, other,
+                      base) -> None:
+        """On an idle tick after the study changed (an edit, `m`, `i` …): what the warm-up
+        prepared, again for the study now: the sizing in the other `mode` (`other`, when kept,
+        else the engine's update of `base`, its latest) and the rows the next `m` and `i` show
+        (on 10,000 entries an `m` after an edit ~600 -> ~200 ms CPU)."""
+        from app.engine.study import size_study, update_study
+
+        s = self.session
+        if other is None:
+            other = (size_study(cycle, catalog, mode, s.stats(cycle)) if base is None
+                     else update_study(base, catalog))
+            self.call_from_thread(s.keep, cycle, catalog, other)
+        self._rows_ahead(current, other, ideal)
+
+    def _rows_ahead(self, current, other, ideal: bool) -> None:
+        """The triage rows of the other mode and of the other transmissions (one cycle only:
+        with more, the rows depend on every variant)."""
+        from app.tui.sheets import triage_rows
+
+        if len(self.session.variants) == 1:
+            triage_rows(other, ideal)
             triage_rows(current, not ideal)
 
     def _read_layouts(self, session) -> None:
@@ -258,7 +290,9 @@ class KaplaneApp(App):
 
     # --- the session changed --------------------------------------------------------------
     def study_changed(self) -> None:
-        """Redraw the screen on show from the session; other study screens redraw on resume."""
+        """Redraw the screen on show from the session; other study screens redraw on resume;
+        at the next idle tick, prepare what `m` and `i` show (`prepare_ahead`)."""
+        self._ahead = True
         self._update_title()
         for screen in self.screen_stack:
             if isinstance(screen, StudyScreen):

@@ -131,11 +131,16 @@ class Session:
 
         key = (id(cycle), id(catalog), self.mode)
         if key not in self._sizings:
-            base = next((s for c, _, s in reversed(self._sizings.values())
-                         if c is cycle and s.mode == self.mode), None)
+            base = self.latest(cycle, self.mode)
             self.keep(cycle, catalog, size_study(cycle, catalog, self.mode, self.stats(cycle))
                       if base is None else update_study(base, catalog))
         return self._sizings[key][2]
+
+    def latest(self, cycle: LoadCycle, mode: str, catalog=None):
+        """The most recent kept sizing of `cycle` in `mode` (of `catalog` when given), or None."""
+        return next((s for c, cat, s in reversed(self._sizings.values())
+                     if c is cycle and s.mode == mode and (catalog is None or cat is catalog)),
+                    None)
 
     def keep(self, cycle: LoadCycle, catalog, sizing) -> None:
         """Keep `sizing` (of this cycle and catalogue, in its mode) among the recent results,

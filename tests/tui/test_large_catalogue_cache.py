@@ -3,6 +3,8 @@
 transmissions, built in between (as the warm-up does), do not stop an edit reusing the rows of
 the entries it did not touch; what the sheet shows equals rows built from nothing."""
 
+import pytest
+
 from app.model.catalog_edit import SetField
 from app.tui import session as session_module
 from app.tui import sheets
@@ -65,3 +67,51 @@ def test_a_sizing_memo_keeps_no_sizing_alive_and_builds_once_while_it_lives():
     memo.get(c, ("x",), lambda: "C")  # full: the oldest (b, x) goes
     assert built == ["a", "b"] and len(memo) == 2
     assert memo.get(b, ("x",), lambda: "B rebuilt") == "B rebuilt"
+
+
+def test_after_an_edit_the_idle_app_prepares_the_other_mode_and_its_rows(study, monkeypatch):
+    import asyncio
+    import time
+
+    import numpy as np
+
+    from app.engine.study import size_study
+    from app.tui.app import KaplaneApp
+
+    async def main():
+        app = KaplaneApp([study[0]], study[1])
+        async with app.run_test(size=(80, 24)):
+            deadline = time.monotonic() + 30
+            while not app.warmed_up:
+                assert time.monotonic() < deadline
+                await asyncio.sleep(0.1)
+            await app.workers.wait_for_complete()
+            assert app.apply_edit(SetField("pds", 2, "tau_rated", "0.30 N*m"))
+            while app._ahead:  # the next idle tick
+                assert time.monotonic() < deadline
+                await asyncio.sleep(0.1)
+            await app.workers.wait_for_complete()
+            computed = []
+            for name in ("size_study", "update_study"):
+                monkeypatch.setattr(f"app.engine.study.{name}",
+                                    lambda *a: computed.append(a) or pytest.fail("sized on m"))
+            monkeypatch.setattr(sheets, "build_triage_rows",
+                                lambda *a: computed.append(a) or pytest.fail("rows built on m"))
+            s = app.session
+            s.toggle_mode()
+            ahead = s.sizing()
+            rows = sheets.triage_rows(ahead, s.ideal)
+            s.toggle_mode()
+            ideal = sheets.triage_rows(s.sizing(), not s.ideal)
+            assert computed == [] and ahead.mode == "paper"
+            monkeypatch.undo()
+            fresh = size_study(s.cycle, s.catalog, "paper")
+            for a, b in zip(ahead.axes, fresh.axes, strict=True):
+                for flag in (False, True):
+                    x, y = a.table(flag), b.table(flag)
+                    assert np.array_equal(x.worst, y.worst, equal_nan=True)
+                    assert np.array_equal(x.feasible, y.feasible)
+            assert shown(rows) == shown(fresh_rows(fresh, False))
+            assert shown(ideal) == shown(fresh_rows(s.sizing(), True))
+            assert rows[2].cells["tau_rated"].text == "0.30 N*m"
+    asyncio.run(main())
