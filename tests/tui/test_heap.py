@@ -73,13 +73,13 @@ def test_full_collections_wait_for_an_idle_tick():
 def test_the_app_warms_up_then_freezes_the_study(study, monkeypatch):
     import asyncio
 
-    import numpy as np
 
     from app.engine.study import size_study
     from app.tui.app import KaplaneApp
     from app.tui.screens.feasibility import FeasibilityScreen
     from app.tui.screens.help import help_renderable
     from app.tui.screens.triage import TriageScreen
+    from tests.tui.test_triage_reuse import assert_same_tables
 
     before = gc.get_threshold()
 
@@ -105,11 +105,7 @@ def test_the_app_warms_up_then_freezes_the_study(study, monkeypatch):
             ahead = s.sizing()
             assert computed == [] and ahead.mode == s.mode == "paper"
             fresh = size_study(s.cycle, s.catalog, "paper")
-            for a, b in zip(ahead.axes, fresh.axes, strict=True):
-                for ideal in (False, True):
-                    x, y = a.table(ideal), b.table(ideal)
-                    assert np.array_equal(x.worst, y.worst, equal_nan=True)
-                    assert np.array_equal(x.feasible, y.feasible)
+            assert_same_tables(ahead, fresh)
     try:
         asyncio.run(main())
         assert gc.get_threshold() == before  # CPython's thresholds back when the app ends

@@ -9,7 +9,7 @@ from app.model.catalog_edit import SetField
 from app.tui import session as session_module
 from app.tui import sheets
 from app.tui.session import Session
-from tests.tui.test_triage_reuse import fresh_rows, shown
+from tests.tui.test_triage_reuse import assert_same_tables, fresh_rows, shown
 
 
 def test_both_modes_are_kept_when_one_sizing_exceeds_the_pair_budget(study, monkeypatch):
@@ -73,7 +73,6 @@ def test_after_an_edit_the_idle_app_prepares_the_other_mode_and_its_rows(study, 
     import asyncio
     import time
 
-    import numpy as np
 
     from app.engine.study import size_study
     from app.tui.app import KaplaneApp
@@ -106,11 +105,7 @@ def test_after_an_edit_the_idle_app_prepares_the_other_mode_and_its_rows(study, 
             assert computed == [] and ahead.mode == "paper"
             monkeypatch.undo()
             fresh = size_study(s.cycle, s.catalog, "paper")
-            for a, b in zip(ahead.axes, fresh.axes, strict=True):
-                for flag in (False, True):
-                    x, y = a.table(flag), b.table(flag)
-                    assert np.array_equal(x.worst, y.worst, equal_nan=True)
-                    assert np.array_equal(x.feasible, y.feasible)
+            assert_same_tables(ahead, fresh)
             assert shown(rows) == shown(fresh_rows(fresh, False))
             assert shown(ideal) == shown(fresh_rows(s.sizing(), True))
             assert rows[2].cells["tau_rated"].text == "0.30 N*m"

@@ -1,6 +1,8 @@
 """The triage sheet reuses the rows of entries an edit did not touch; what it shows equals rows
 built from nothing, for the edited catalogue, ideal and real, and the edited entry's row changes."""
 
+import numpy as np
+
 from app.model.catalog_edit import SetField
 from app.tui import sheets
 from app.tui.session import Session
@@ -11,6 +13,16 @@ def shown(rows):
     return [(r.key, r.pds, r.feasible,
              {k: (None if c.value != c.value else c.value, c.text, c.kind)
               for k, c in r.cells.items()}) for r in rows]
+
+
+def assert_same_tables(sizing, fresh):
+    """The two sizings' pair tables agree, real and ideal transmissions: the worst margins (NaN
+    where none applies) and which pairs are feasible."""
+    for a, b in zip(sizing.axes, fresh.axes, strict=True):
+        for ideal in (False, True):
+            x, y = a.table(ideal), b.table(ideal)
+            assert np.array_equal(x.worst, y.worst, equal_nan=True)
+            assert np.array_equal(x.feasible, y.feasible)
 
 
 def fresh_rows(sizing, ideal):
