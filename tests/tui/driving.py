@@ -66,3 +66,12 @@ def drive(study, scenario, size=(100, 30)) -> None:
 async def type_text(pilot, text: str) -> None:
     for ch in text:
         await pilot.press(ch if ch != " " else "space")
+
+
+async def scrolled_to_the_last_column(app, pilot) -> str:
+    """The sheet's cursor moved to its last column ("first rejection") and the screen's text once
+    that column is in view."""
+    sheet = app.screen.query_one(Sheet)
+    sheet.move_cursor(column=len(sheet.columns_spec) - 1)
+    assert await until(pilot, lambda: "first rejection" in screen_text(app))
+    return screen_text(app)

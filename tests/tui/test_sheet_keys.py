@@ -4,7 +4,7 @@ columns into view, search and jump, filter expressions, sort marks, the focused 
 import base64
 
 import numpy as np
-from driving import drive, screen_text, sheet_on, type_text, until
+from driving import drive, screen_text, scrolled_to_the_last_column, sheet_on, type_text, until
 
 from app.engine.study import best_margins
 from app.tui.screens.dialogs import ConfirmDialog, InputDialog
@@ -26,9 +26,7 @@ def column_index(sheet: Sheet, key: str) -> int:
 def test_key_columns_stay_when_the_sheet_scrolls_right(study):
     async def scenario(app, pilot):
         sheet = app.screen.query_one(Sheet)
-        sheet.move_cursor(column=len(sheet.columns_spec) - 1)  # "first rejection"
-        assert await until(pilot, lambda: "first rejection" in screen_text(app))
-        text = screen_text(app)
+        text = await scrolled_to_the_last_column(app, pilot)
         assert "first rejection" in text
         assert len(rows_of(text, "PDS")) == 6  # header and the 5 rows keep their key cell
         assert "x i range" not in text  # the axis columns did scroll away

@@ -4,7 +4,7 @@ opens again; the triage sheet keeps the PDS id and name on screen while the rest
 
 import pytest
 import yaml
-from driving import drive, screen_text, until
+from driving import drive, screen_text, scrolled_to_the_last_column, until
 from test_sheet_keys import rows_of
 
 from app.diagnose.study import study_path
@@ -77,10 +77,7 @@ def test_a_study_that_is_not_a_mapping_is_never_overwritten(tmp_path):
 
 def test_id_and_name_stay_on_screen_when_the_triage_sheet_scrolls_right(study):
     async def scenario(app, pilot):
-        sheet = app.screen.query_one(Sheet)
-        sheet.move_cursor(column=len(sheet.columns_spec) - 1)  # "first rejection"
-        assert await until(pilot, lambda: "first rejection" in screen_text(app))
-        text = screen_text(app)
+        text = await scrolled_to_the_last_column(app, pilot)
         assert "x i range" not in text  # the axis columns did scroll away
         names = {pds.id: pds.name for pds in app.session.catalog.pds}
         lines = rows_of(text, "PDS")
