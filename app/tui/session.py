@@ -22,7 +22,7 @@ CACHE_SIZE = 32
 #: a 2,000-entry catalogue keeps a few, not 32 × 50 MB; but never fewer than `CACHE_MIN`.
 CACHE_PAIRS = 500_000
 #: Results always kept: both efficiency modes' of a 10,000-entry catalogue, so `m` and `m` back
-#: size nothing again (the triage rows' memo keeps up to four sizings alive in any case).
+#: size nothing again (the memos of rows and figures keep no sizing alive: `memo.SizingMemo`).
 CACHE_MIN = 2
 
 
