@@ -8,7 +8,8 @@ that paints one line (the floor no TUI beats); an edit done the brute way — re
 reload and re-validate the whole catalogue, re-size, repaint — against the app's edit command,
 which re-validates the one changed entry; and for the keys, an unbound key followed by the
 same full repaint (the floor of any key on that screen; on a loaded machine every figure grows,
-the ratio to the floor much less).
+the ratio to the floor much less); for Ctrl+P, Textual's own command palette on a bare Textual
+app, which ours replaced.
 
 A key is marked against its target by the process's CPU time from the key to its screen
 repainted (median of the runs; the first press, which fills caches, beside it), the keys
@@ -187,9 +188,10 @@ async def timed_key(app, pilot, key: str, clock: CollectorClock) -> tuple[float,
     return time.perf_counter() - t, time.process_time() - c, clock.spent
 
 
-async def palette_floor(runs: int) -> float:
+async def textual_palette(runs: int) -> float:
     """Median CPU time of Ctrl+P → Textual's own command palette repainted, on a bare Textual
-    app (its system commands only): the floor of our palette, which is Textual's."""
+    app (its system commands only): the baseline of ours (app/tui/screens/palette.py), which
+    replaced it over the sheets."""
     from textual.app import App
     from textual.widgets import Footer, Static
 
@@ -283,9 +285,12 @@ def main() -> None:
                   f"{f * 1e3:4.0f} ms{first_mark}; {g * 1e3:.0f} ms collecting cycles)  wall "
                   f"{t * 1e3:4.0f} ms ×{t / floor:.1f} floor")
         print(f"  a full collection on the idle tick, after the keys: {idle * 1e3:.0f} ms CPU")
-    palette = asyncio.run(palette_floor(args.runs))
-    print(f"ctrl+p floor: Textual's command palette on a bare Textual app "
-          f"{palette * 1e3:.0f} ms CPU")
+        if catalog == DEFAULT_CATALOG:
+            palette = cpu[[k for k, _, _ in KEYS].index("ctrl+p")]
+    textual = asyncio.run(textual_palette(args.runs))
+    print(f"ctrl+p baseline: Textual's own command palette on a bare Textual app "
+          f"{textual * 1e3:.0f} ms CPU; ours over the paper catalogue's sheet "
+          f"{palette * 1e3:.0f} ms (×{palette / textual:.2f})")
     if args.keys_only:
         return
 

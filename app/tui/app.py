@@ -37,13 +37,6 @@ FIELD_EXAMPLES = {"name": "PDS 4 (Table 2)", "J_m": "2.7e-5 kg*m**2", "J_t": "0.
                   "voltage": "230 V", "thermal_time_constant": "20 min", "peak_time_limit": "2 s"}
 
 
-def _commands_provider():
-    """The palette provider, imported when the palette first opens (keeps start-up short)."""
-    from app.tui.commands import KaplaneCommands
-
-    return KaplaneCommands
-
-
 def _axis_bindings() -> list[Binding]:
     out = [Binding("1", "axis(0)", "Axis", key_display="1…9", id="axis.1",
                    tooltip="Show axis 1, 2, 3 … of the cycle")]
@@ -68,7 +61,6 @@ class KaplaneApp(App):
     CSS_PATH = "app.tcss"
     TITLE = "kaplane"
     NOTIFICATION_TIMEOUT = 3
-    COMMANDS = App.COMMANDS | {_commands_provider}
     BINDINGS = [
         Binding("e,f2", "edit", "Edit", id="edit.cell",
                 tooltip="Edit the catalogue value under the cursor"),
@@ -231,7 +223,7 @@ class KaplaneApp(App):
         2,000 entries), handed to the session on the app's thread, and build the triage rows
         the first `m` and the first `i` show (~500 ms each on 10,000 entries)."""
         from app.engine.study import size_study
-        from app.tui import commands  # noqa: F401 - imported for the palette's first opening
+        from app.tui.screens import palette  # noqa: F401 - imported for the palette's first opening
         from app.tui.screens import detail, figure_view  # noqa: F401 - likewise
         from app.tui.screens.feasibility import FeasibilityScreen
         from app.tui.screens.help import help_renderable
@@ -336,6 +328,13 @@ class KaplaneApp(App):
         if not self.is_screen_installed(name):
             self.install_screen(HelpScreen(current), name)
         self.push_screen(name)
+
+    def action_command_palette(self) -> None:
+        """Our palette (app/tui/screens/palette.py) in place of Textual's, over the screen on show."""
+        from app.tui.screens.palette import PaletteScreen, palette_commands
+
+        if not isinstance(self.screen, PaletteScreen):
+            self.push_screen(PaletteScreen(palette_commands(self, self.screen)))
 
     def action_axis(self, index: int) -> None:
         if self._require_session():

@@ -259,10 +259,9 @@ def test_help_lists_every_key_and_the_palette_offers_them(study):
     assert "Previous match" in text and "Zoom out" in text and "Pan down" in text
 
     async def scenario(app, pilot):
-        from app.tui.commands import KaplaneCommands
+        from app.tui.screens.palette import palette_commands
 
-        provider = KaplaneCommands(app.screen)
-        titles = [c[0] for c in provider._commands()]
+        titles = [c.title for c in palette_commands(app, app.screen)]
         for wanted in ("Edit", "Undo", "Save", "Export PNG", "Open file", "Save catalogue as…"):
             assert wanted in titles
         assert titles[0] == "Edit" and "Cursor up" not in titles  # the app's actions first

@@ -8,11 +8,12 @@ from textual import events
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
-from textual.screen import ModalScreen
 from textual.widgets import Button, Input, Label, Static
 
+from app.tui.screens.modal import Modal
 
-class ErrorDialog(ModalScreen[None]):
+
+class ErrorDialog(Modal[None]):
     """Shows what went wrong (e.g. `file: pds[3].J_m: expected ..., found ...`); the app keeps
     its previous state."""
 
@@ -32,7 +33,7 @@ class ErrorDialog(ModalScreen[None]):
         self.dismiss(None)
 
 
-class ConfirmDialog(ModalScreen[bool]):
+class ConfirmDialog(Modal[bool]):
     """A yes/no question: `y` / `n` (or Esc) answer it."""
 
     BINDINGS = [Binding("y", "answer(True)", "Yes", id="dialog.yes"),
@@ -56,7 +57,7 @@ class ConfirmDialog(ModalScreen[bool]):
         self.dismiss(value)
 
 
-class ChoiceDialog(ModalScreen[str | None]):
+class ChoiceDialog(Modal[str | None]):
     """A question with a few answers, each a button with its key (Esc: the last answer); the
     buttons go under each other when the dialog is too narrow for them side by side."""
 
@@ -95,7 +96,7 @@ class ChoiceDialog(ModalScreen[str | None]):
             self.dismiss(keys[event.key])
 
 
-class InputDialog(ModalScreen[str | None]):
+class InputDialog(Modal[str | None]):
     """One line of text; Enter accepts, Esc cancels (None). With `check`, a text it finds fault
     with (its message) stays in the dialog with the message under it, never dropped."""
 
@@ -130,7 +131,7 @@ class InputDialog(ModalScreen[str | None]):
         self.dismiss(None)
 
 
-class ColumnsDialog(ModalScreen[frozenset[str] | None]):
+class ColumnsDialog(Modal[frozenset[str] | None]):
     """Which columns a sheet shows: Space ticks or unticks the one under the cursor, Enter
     applies (the keys of the unticked ones), Esc cancels (None)."""
 

@@ -10,10 +10,11 @@ from rich.text import Text
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Vertical
-from textual.screen import ModalScreen
 from textual.widgets import DirectoryTree, Input, Label
 
 SUFFIXES = (".yaml", ".yml", ".csv")
+
+from app.tui.screens.modal import Modal
 
 
 class DataTree(DirectoryTree):
@@ -27,7 +28,7 @@ class DataTree(DirectoryTree):
                 and (p.is_dir() or p.suffix.lower() in SUFFIXES)]
 
 
-class FilePicker(ModalScreen[Path | None]):
+class FilePicker(Modal[Path | None]):
     """Pick a cycle or catalogue file; `roots` are (label, folder) pairs, the first shown first."""
 
     BINDINGS = [

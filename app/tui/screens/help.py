@@ -28,7 +28,8 @@ KEY_NAMES = {"question_mark": "?", "slash": "/", "plus": "+", "equals_sign": "="
              "left_square_bracket": "[", "right_square_bracket": "]", "escape": "Esc",
              "enter": "Enter", "delete": "Del", "colon": ":", "ctrl+s": "Ctrl+S",
              "ctrl+r": "Ctrl+R", "left": "←", "right": "→", "up": "↑", "down": "↓",
-             "less_than_sign": "<", "greater_than_sign": ">"}
+             "less_than_sign": "<", "greater_than_sign": ">", "pageup": "PgUp",
+             "pagedown": "PgDn"}
 
 
 def binding_sources() -> list[tuple[str, type]]:
@@ -38,6 +39,7 @@ def binding_sources() -> list[tuple[str, type]]:
     from app.tui.screens.diagnose import DiagnoseScreen
     from app.tui.screens.feasibility import FeasibilityScreen
     from app.tui.screens.files import FilePicker
+    from app.tui.screens.palette import PaletteScreen
     from app.tui.screens.figure_view import FigureScreen
     from app.tui.screens.sheet_screen import SheetScreen
     from app.tui.screens.triage import TriageScreen
@@ -49,7 +51,7 @@ def binding_sources() -> list[tuple[str, type]]:
             ("Triage and feasibility sheets", SheetScreen),
             ("Plot (when focused)", PlotView), ("PDS detail", DetailScreen),
             ("Time and variants views", FigureScreen), ("Model vs measurement", DiagnoseScreen),
-            ("File picker", FilePicker)]
+            ("File picker", FilePicker), ("Command palette", PaletteScreen)]
 
 
 def key_text(binding: Binding) -> str:
