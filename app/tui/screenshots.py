@@ -24,6 +24,7 @@ SHOTS = (
     ("tui-variants-160x48", (160, 48), ("v",), "PDS4"),
     ("tui-help-100x40", (100, 40), ("question_mark",), "PDS4"),
     ("tui-edit-100x30", (100, 30), ("right",) * 13 + ("e",), "PDS4"),  # the τ_rated column
+    ("tui-palette-80x24", (80, 24), ("ctrl+p", "s", "a"), "PDS4"),
     ("tui-diagnose-160x48", (160, 48), ("a",), "PDS4"),  # on a trace with hidden friction
     ("tui-diagnose-80x24", (80, 24), ("a",), "PDS4"),
 )
