@@ -11,6 +11,10 @@ import importlib
 import os
 import sys
 
+# One BLAS thread: kaplane runs its own threads (one per axis in `diagnose`), and OpenBLAS's
+# idle threads beside them spin (~1 s of CPU on a million-row diagnosis); set before numpy loads.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 from app import __version__
 from app.model.errors import KaplaneError
 
