@@ -235,11 +235,12 @@ class PeriodicGrid:
         """Indices and weight for linear interpolation at cycle times `u` (any real, wrapped)."""
         n = self.x.size
         if self.uniform:
-            s = np.fmod(u, self.period)  # np.mod's values, in half its time
-            s[s < 0] += self.period
-            pos = s * (n / self.period)
-            j = np.minimum(pos.astype(np.int64), n - 1)
-            w = pos - j
+            w = np.fmod(u, self.period)  # np.mod's values, in half its time
+            w[w < 0] += self.period
+            w *= n / self.period  # in place, here and below: no fresh pages for temporaries
+            j = w.astype(np.int64)
+            np.minimum(j, n - 1, out=j)
+            w -= j
         else:
             s = np.mod(u, self.period)
             xe = np.append(self.x, self.period)
@@ -250,9 +251,7 @@ class PeriodicGrid:
         return j, j1, w
 
     def interp(self, values: np.ndarray, u: np.ndarray) -> np.ndarray:
-        j, j1, w = self.weights(u)
-        v = self.open(values)
-        return v[j] * (1.0 - w) + v[j1] * w
+        return _linear(self.open(values), *self.weights(u))
 
     def reader(self, u: np.ndarray):
         """A function giving values on the open grid at cycle times `u`: a cubic through four rows
@@ -262,20 +261,35 @@ class PeriodicGrid:
         j, j1, w = self.weights(u)
         n = self.x.size
         if not self.uniform or n < 4:
-            return lambda v: None if v is None else v[j] * (1.0 - w) + v[j1] * w
+            return lambda v: None if v is None else _linear(v, j, j1, w)
 
         def read(v: np.ndarray | None) -> np.ndarray | None:
             if v is None:
                 return None
             # the cubic of each interval in powers of w, read by Horner's rule: four gathers
+            # (np.take: a third of fancy indexing's time) into one array updated in place
             vm, v1, v2 = np.roll(v, 1), np.roll(v, -1), np.roll(v, -2)
             rest = v == v1
             c1 = np.where(rest, 0.0, 0.5 * (v1 - vm))
             c2 = np.where(rest, 0.0, vm - 2.5 * v + 2.0 * v1 - 0.5 * v2)
             c3 = np.where(rest, 0.0, 1.5 * (v - v1) + 0.5 * (v2 - vm))
-            return ((c3[j] * w + c2[j]) * w + c1[j]) * w + v[j]
+            out = np.take(c3, j)
+            for c in (c2, c1, v):
+                out *= w
+                out += np.take(c, j)
+            return out
 
         return read
+
+
+def _linear(v: np.ndarray, j: np.ndarray, j1: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """v[j] (1 − w) + v[j1] w, in that order of operations, with two gathers and in place."""
+    out = np.take(v, j)
+    out *= 1.0 - w
+    upper = np.take(v, j1)
+    upper *= w
+    out += upper
+    return out
 
 
 @dataclass(frozen=True)
