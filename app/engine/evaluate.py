@@ -18,7 +18,7 @@ from functools import reduce
 
 import numpy as np
 
-from app.engine.plane import PdsArrays
+from app.engine.plane import PdsArrays, Spliceable
 from app.engine.stats import CycleStats
 from app.engine.timedomain import Coupling, EfficiencyMode, reduced_load_torque
 from app.model.catalog import Transmission
@@ -70,7 +70,7 @@ def matchable(pds: PdsArrays, trs: TransmissionArrays) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class PairTable:
+class PairTable(Spliceable):
     """Requirements and margins of every pair of one axis, arrays of shape (n_pds, n_transmissions).
 
     Margins: M_v (35)(39), M_τ,rated (36)(40), M_τ,peak (37)(41), M_τ,ube (38)(42), the E4 gearbox
@@ -137,26 +137,27 @@ class PairTable:
     def _need_and_limit(self, key: str, p: int, t: int) -> tuple[float, float]:
         """What a pair needs and what it is allowed, in the units of `REASONS`."""
         t2max, t2n, n1max, n1n = self.limits[t]
+        omega_m_peak = self.row("omega_m_peak", p)[t]
         return {
-            "m_v": (self.omega_m_peak[p, t] * RPM, self.omega_max[p] * RPM),
-            "m_tau_rated": (self.tau_m_rms[p, t], self.tau_rated[p]),
-            "m_tau_peak": (self.tau_m_peak[p, t], self.tau_max[p]),
-            "m_tau_ube": (self.tau_m_ube[p, t], self.tau_max[p]),
-            "m_t2max": (self.tau_out_peak[t], t2max),
-            "m_t2n": (self.tau_out_mean[t], t2n),
-            "m_n1max": (self.omega_m_peak[p, t] * RPM, n1max * RPM),
-            "m_n1n": (self.omega_in_mean[t] * RPM, n1n * RPM),
-        }[key]
+            "m_v": lambda: (omega_m_peak * RPM, self.row("omega_max", p) * RPM),
+            "m_tau_rated": lambda: (self.row("tau_m_rms", p)[t], self.row("tau_rated", p)),
+            "m_tau_peak": lambda: (self.row("tau_m_peak", p)[t], self.row("tau_max", p)),
+            "m_tau_ube": lambda: (self.row("tau_m_ube", p)[t], self.row("tau_max", p)),
+            "m_t2max": lambda: (self.tau_out_peak[t], t2max),
+            "m_t2n": lambda: (self.tau_out_mean[t], t2n),
+            "m_n1max": lambda: (omega_m_peak * RPM, n1max * RPM),
+            "m_n1n": lambda: (self.omega_in_mean[t] * RPM, n1n * RPM),
+        }[key]()
 
     def reasons(self, p: int, t: int) -> tuple[str, ...]:
-        """Why a pair fails, in words a user understands; empty when it is feasible."""
+        """Why a pair fails, in words a user understands; empty when it is feasible. Reads the
+        PDS's rows alone (`row`): a spliced table builds none of its margins for it."""
         out = []
-        if not self.matchable[p, t]:
+        if not self.row("matchable", p)[t]:
             out.append(f"gearbox does not fit the motor's frame (it fits {', '.join(self.fits[t])})")
-        margins = self.margins()
         for key, (what, limit_name, unit) in REASONS.items():
-            margin = margins[key][p, t]
-            if not margin < 1 or (key == "m_tau_ube" and self.m_tau_peak[p, t] < 1):
+            margin = self.row(key, p)[t]
+            if not margin < 1 or (key == "m_tau_ube" and self.row("m_tau_peak", p)[t] < 1):
                 continue
             if unit is None:
                 out.append(f"{what} (margin {margin:.2f})")
@@ -165,7 +166,7 @@ class PairTable:
             text = (f"{what} {figure(need)} {unit} exceeds {limit_name} {figure(limit)} {unit} "
                     f"(margin {margin:.2f})")
             if key == "m_tau_ube":
-                text += f"; the exact peak {figure(self.tau_m_peak[p, t])} N·m fits (E1)"
+                text += f"; the exact peak {figure(self.row('tau_m_peak', p)[t])} N·m fits (E1)"
             out.append(text)
         return tuple(out)
 

@@ -7,13 +7,110 @@ the non-ideal pairs are evaluated in `evaluate.py`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import threading
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
+from typing import Self
 
 import numpy as np
 
 from app.engine.envelope import Envelope
 from app.engine.stats import CycleStats
 from app.model.catalog import Pds
+
+
+@dataclass(frozen=True)
+class RowPatch:
+    """A per-PDS array not built yet: `base` with its rows `rows` (ascending, distinct) replaced
+    by `values`."""
+
+    base: np.ndarray
+    rows: np.ndarray
+    values: np.ndarray
+
+    def build(self) -> np.ndarray:
+        """The array: a copy of `base` (left as it is) with the rows set."""
+        out = self.base.copy()
+        out[self.rows] = self.values
+        return out
+
+    def row(self, p: int):
+        """Row `p` of the array, without building it."""
+        k = int(np.searchsorted(self.rows, p))
+        return self.values[k] if k < len(self.rows) and self.rows[k] == p else self.base[p]
+
+    def then(self, rows: np.ndarray, values: np.ndarray) -> RowPatch:
+        """This patch, then its rows `rows` replaced by `values`: one patch of the same base."""
+        replaced = set(rows.tolist())  # a few rows: a set beats np.isin's ~80 µs
+        keep = [k for k, r in enumerate(self.rows.tolist()) if r not in replaced]
+        merged = np.concatenate((self.rows[keep], rows))
+        order = np.argsort(merged, kind="stable")
+        return RowPatch(self.base, merged[order],
+                        np.concatenate((self.values[keep], values))[order])
+
+
+#: Held while a pending field is built or the pending fields are read for a splice (a worker
+#: thread sizes ahead from the sizing the app reads).
+_BUILDING = threading.Lock()
+
+
+class Spliceable:
+    """A frozen dataclass of per-PDS results whose PDS rows `spliced` replaces lazily: each
+    per-PDS array of the result is built (the earlier array copied, the rows set) the first time
+    it is read, so a PDS edit pays only for the fields something reads (a 10,000 × 20 catalogue
+    holds ~40 MB per pair table). A splice of a splice keeps one patch of the same base."""
+
+    def __getattr__(self, name: str):
+        # reached only for a name missing from the instance's __dict__: a pending field
+        patch = self.__dict__.get("_pending", {}).get(name)
+        if patch is None:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        with _BUILDING:
+            if name not in self.__dict__:
+                object.__setattr__(self, name, patch.build())
+                self._pending.pop(name)
+        return self.__dict__[name]
+
+    def __getstate__(self) -> dict:
+        """Every field built: a copy or an unpickled table shares no pending patches."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    def row(self, name: str, p: int):
+        """Row `p` of a per-PDS field (a scalar for a (P,) one), not building a pending field."""
+        if name not in self.__dict__:
+            patch = self.__dict__.get("_pending", {}).get(name)
+            if patch is not None:
+                return patch.row(p)
+        return getattr(self, name)[p]
+
+    def spliced(self, part: Self, rows: Sequence[int]) -> Self:
+        """`self` with its PDS rows `rows` taken from `part`, the same computed for those PDS
+        alone (`self` unchanged). A field is per PDS when its length differs between the two
+        (fewer rows than PDS); the others (per transmission, scalars) are the same in both.
+        Per-PDS arrays are left pending (a `RowPatch`); tuples (the ids) are spliced now.
+        `rows` ascend."""
+        rows = np.asarray(rows, dtype=np.intp)
+        with _BUILDING:
+            built, pending = dict(self.__dict__), dict(self.__dict__.get("_pending", {}))
+        out, patches = {}, {}
+        for f in fields(self):
+            b = getattr(part, f.name)
+            if f.name in pending:
+                patches[f.name] = pending[f.name].then(rows, b)
+                continue
+            a = built[f.name]
+            if isinstance(a, np.ndarray) and a.ndim and len(a) != len(b):
+                patches[f.name] = RowPatch(a, rows, b)
+                continue
+            if isinstance(a, tuple) and len(a) != len(b):
+                a = list(a)
+                for r, value in zip(rows.tolist(), b):
+                    a[r] = value
+                a = tuple(a)
+            out[f.name] = a
+        new = object.__new__(type(self))
+        new.__dict__.update(out, _pending=patches)
+        return new
 
 
 @dataclass(frozen=True)
@@ -152,7 +249,7 @@ def quadratic_interval(b: np.ndarray, big_a: np.ndarray, a: np.ndarray) -> tuple
 
 
 @dataclass(frozen=True)
-class PdsAnalysis:
+class PdsAnalysis(Spliceable):
     """Per PDS (catalogue order): its points, quick rejections and feasibility intervals in K and
     in ideal ratio i_t = K / (sqrt(J_m) w); NaN bounds mean an empty interval."""
 

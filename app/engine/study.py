@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, replace
 from functools import partial
 from typing import Callable
 
@@ -132,7 +132,8 @@ def update_study(previous: Sizing, catalog: Catalog) -> Sizing:
     """`size_study(previous.cycle, catalog, previous.mode)`, evaluating only the PDS that are
     not the very objects of `previous.catalog` when its transmissions are and the PDS count is
     the same (a PDS edit): a PDS's rows of the analysis and the pair tables depend on that PDS
-    alone. Any other change, or most PDS changed, sizes afresh."""
+    alone, and are spliced into the previous arrays as they are read (`Spliceable`: `previous`
+    stays as it was). Any other change, or most PDS changed, sizes afresh."""
     old, stats = previous.catalog, tuple(AxisStats(a.stats, a.dynamic) for a in previous.axes)
     changed = [p for p, (a, b) in enumerate(zip(old.pds, catalog.pds)) if a is not b]
     checks = any(needs_sample_checks(p) for p in catalog.pds)
@@ -147,29 +148,10 @@ def update_study(previous: Sizing, catalog: Catalog) -> Sizing:
     axes = []
     for a, axis_stats in zip(previous.axes, stats):
         fresh = size_axis(previous.cycle, a.axis, axis_stats, sub, pds, trs, previous.mode, checks)
-        axes.append(replace(a, pds=_splice(a.pds, fresh.pds, changed),
-                            ideal=_splice(a.ideal, fresh.ideal, changed),
-                            real=_splice(a.real, fresh.real, changed)))
+        axes.append(replace(a, pds=a.pds.spliced(fresh.pds, changed),
+                            ideal=a.ideal.spliced(fresh.ideal, changed),
+                            real=a.real.spliced(fresh.real, changed)))
     return Sizing(previous.cycle, catalog, previous.mode, tuple(axes))
-
-
-def _splice(whole, part, rows: list[int]):
-    """`whole` (a frozen dataclass of engine arrays) with its PDS rows `rows` taken from `part`,
-    the same computed for those PDS alone. A field is per PDS when its length differs between
-    the two (fewer rows than PDS); the others (per transmission, scalars) are the same in both."""
-    out = {}
-    for f in fields(whole):
-        a, b = getattr(whole, f.name), getattr(part, f.name)
-        if isinstance(a, np.ndarray) and a.ndim and len(a) != len(b):
-            a = a.copy()
-            a[rows] = b
-        elif isinstance(a, tuple) and len(a) != len(b):
-            a = list(a)
-            for r, value in zip(rows, b):
-                a[r] = value
-            a = tuple(a)
-        out[f.name] = a
-    return replace(whole, **out)
 
 
 @dataclass(frozen=True)
@@ -229,8 +211,8 @@ def first_rejection(sizing: Sizing, axis: str, p: int, ideal: bool = False) -> s
     if not a.pds.feasible[p]:
         return "empty feasibility interval (34)"
     table = a.table(ideal)
-    if not table.feasible[p].any():
-        order = np.argsort(-np.nan_to_num(table.worst[p], nan=-np.inf), kind="stable")
+    if not table.row("feasible", p).any():
+        order = np.argsort(-np.nan_to_num(table.row("worst", p), nan=-np.inf), kind="stable")
         misses = ((int(t), table.reasons(p, int(t))) for t in order)
         t, why = next(((t, r) for t, r in misses if r), (None, ()))
         return "no catalogue ratio is feasible" + (
