@@ -175,11 +175,13 @@ def best_margins(table: PairTable) -> np.ndarray:
 
 def best_per_pds(table: PairTable) -> tuple[Choice, ...]:
     """For each PDS, its feasible pair with the largest worst-case margin (None if none is)."""
-    worst = _feasible_worst(table)
-    best = np.argmax(worst, axis=1)
-    return tuple(Choice(p, int(best[p]) if table.feasible[p, best[p]] else None,
-                        float(table.worst[p, best[p]]) if table.feasible[p, best[p]] else float("nan"))
-                 for p in range(worst.shape[0]))
+    best = np.argmax(_feasible_worst(table), axis=1)
+    rows = np.arange(len(best))
+    ok = table.feasible[rows, best]
+    margin = np.where(ok, table.worst[rows, best], np.nan)
+    # lists, not numpy scalars, in the loop: 10,000 PDS 21 -> 12 ms (the plot's pick, each edit)
+    return tuple(Choice(p, t if f else None, m)
+                 for p, (t, f, m) in enumerate(zip(best.tolist(), ok.tolist(), margin.tolist())))
 
 
 def best_pair(table: PairTable) -> Choice | None:

@@ -127,3 +127,21 @@ def test_a_spliced_table_copies_pickles_and_replaces_as_a_built_one(case):
     with pytest.raises(AttributeError, match="no_such_field"):
         real.no_such_field  # noqa: B018
 
+
+def test_best_per_pds_is_the_best_feasible_pair_of_each_pds():
+    """Against a loop over every pair: the largest worst-case margin among the feasible ones,
+    the first such transmission on a tie; none when no pair is feasible."""
+    cycle, catalog = fourier_cycle(42, axes=2), random_catalog(42, n_pds=20, n_tr=12)
+    for a in size_study(cycle, catalog).axes:
+        table = a.real
+        choices = best_per_pds(table)
+        assert any(c.transmission is None for c in choices)
+        assert any(c.transmission is not None for c in choices)
+        for p, choice in enumerate(choices):
+            best, margin = None, float("nan")
+            for t in range(len(table.transmission_ids)):
+                if table.feasible[p, t] and (best is None or table.worst[p, t] > margin):
+                    best, margin = t, float(table.worst[p, t])
+            assert choice.pds == p and choice.transmission == best
+            assert choice.worst == margin or (best is None and np.isnan(choice.worst))
+            assert type(choice.worst) is float and type(choice.transmission) in (int, type(None))
