@@ -218,19 +218,20 @@ class KaplaneApp(App):
     @work(thread=True, group="warm-up", exit_on_error=False)
     def warm_up(self) -> None:
         """While the user reads the first sheet: import what the first ?, Enter, Ctrl+P, t and d
-        need (Rich's Markdown alone is ~100 ms), build the help of both sheets, size the
-        study in the other efficiency mode (the engine's part of the first `m`: ~200 ms on
-        2,000 entries), handed to the session on the app's thread, and build the triage rows
-        the first `m` and the first `i` show (~500 ms each on 10,000 entries)."""
+        need (Rich's Markdown alone is ~100 ms), render the help of both sheets at the
+        terminal's width (~130 ms each), size the study in the other efficiency mode (the
+        engine's part of the first `m`: ~200 ms on 2,000 entries), handed to the session on the
+        app's thread, and build the triage rows the first `m` and the first `i` show (~500 ms
+        each on 10,000 entries)."""
         from app.engine.study import size_study
         from app.tui.screens import palette  # noqa: F401 - imported for the palette's first opening
         from app.tui.screens import detail, figure_view  # noqa: F401 - likewise
         from app.tui.screens.feasibility import FeasibilityScreen
-        from app.tui.screens.help import help_renderable
+        from app.tui.screens.help import HelpText, help_lines
         from app.tui.screens.triage import TriageScreen
 
         for screen in (TriageScreen, FeasibilityScreen):
-            help_renderable(screen)
+            help_lines(screen, self.size.width - HelpText.GUTTER, self.console)
         s = self.session
         cycle, catalog, ideal, current = s.cycle, s.catalog, s.ideal, s.sizing()
         sizing = size_study(cycle, catalog, s.other_mode(), s.stats(cycle))

@@ -268,13 +268,13 @@ def test_help_lists_every_key_and_the_palette_offers_them(study):
         await pilot.press("question_mark")
         assert await until(pilot, lambda: type(app.screen).__name__ == "HelpScreen")
         shown = help_renderable(app.screen.current)
-        assert str(shown.renderable.renderables[0]) == "Triage sheet"  # this screen's keys first
+        assert str(shown.renderables[0]) == "Triage sheet"  # this screen's keys first
         await pilot.press("escape")
         await pilot.press("enter")
         assert await until(pilot, lambda: sheet_on(app, FeasibilityScreen))
         await pilot.press("question_mark")
         assert await until(pilot, lambda: type(app.screen).__name__ == "HelpScreen")
-        headings = [str(r) for r in help_renderable(app.screen.current).renderable.renderables
+        headings = [str(r) for r in help_renderable(app.screen.current).renderables
                     if isinstance(r, Text) and str(r)]
         assert headings[0] == "Feasibility sheet"
         assert headings.index("Triage and feasibility sheets") < headings.index("Everywhere")

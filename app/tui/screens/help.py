@@ -1,24 +1,27 @@
 """`?`: the keys of the screen on show first, then every other screen's and widget's, generated
 from their bindings so the list cannot fall behind the code; the help text after them.
 
-A full screen (a modal one would repaint the sheet and plot dimmed behind it) with the text in a
-`RichLog`, which renders it once and then draws only the lines in view: Textual's Markdown
-widget took a second to lay out the tables. The text is built once per screen kind."""
+A full screen (a modal one would repaint the sheet and plot dimmed behind it) with the text in
+`HelpText`, which draws the lines of the text rendered once per width (Textual's Markdown widget
+took a second to lay out the tables; Rich's rendering of them, ~130 ms, is done by the app's
+warm-up for the terminal's width, so the first `?` only draws)."""
 
 from __future__ import annotations
 
 from functools import cache
 from importlib.resources import files
 
-from rich.console import Group
+from rich.console import Console, Group
 from rich.markdown import Markdown
-from rich.measure import Measurement
+from rich.segment import Segment
 from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.binding import Binding
+from textual.geometry import Size
 from textual.screen import Screen
-from textual.widgets import RichLog
+from textual.scroll_view import ScrollView
+from textual.strip import Strip
 
 #: Keys that are not bindings of ours (Textual's own, and the plot's arrows).
 ALSO = (("Ctrl+P", "command palette: every action by name"),
@@ -108,23 +111,8 @@ def keys_text(current: type | None = None) -> Text:
                           for heading, rows in key_rows(current)))
 
 
-class FullWidth:
-    """A renderable that measures as wide as it is given, without measuring what it holds: the
-    help's tables and Markdown fill the width anyway, and measuring them (the `RichLog` does, to
-    size what it writes) took a third of the help's first opening."""
-
-    def __init__(self, renderable) -> None:
-        self.renderable = renderable
-
-    def __rich_console__(self, console, options):
-        yield self.renderable
-
-    def __rich_measure__(self, console, options) -> Measurement:
-        return Measurement(options.max_width, options.max_width)
-
-
 @cache
-def help_renderable(current: type | None) -> FullWidth:
+def help_renderable(current: type | None) -> Group:
     """The key tables (a text column that wraps beside the keys), then the help text; built
     once per screen kind."""
     parts = []
@@ -137,7 +125,41 @@ def help_renderable(current: type | None) -> FullWidth:
             table.add_row(keys, text)
         parts += [table, Text("")]
     prose = files("app.tui").joinpath("help.md").read_text(encoding="utf-8")
-    return FullWidth(Group(*parts, Markdown(prose)))
+    return Group(*parts, Markdown(prose))
+
+
+@cache
+def help_lines(current: type | None, width: int, console: Console) -> tuple[Strip, ...]:
+    """The help of `current` rendered `width` cells wide, a strip per line (may run in a
+    thread: the app's warm-up renders the first sheets' help for the terminal's width)."""
+    segments = console.render(help_renderable(current), console.options.update_width(width))
+    return tuple(Strip.from_lines(list(Segment.split_lines(segments))))
+
+
+class HelpText(ScrollView, can_focus=True):
+    """The help's lines at the width the widget has (wrapped again when it changes), drawn a
+    line at a time; `GUTTER` cells of the width go to its padding and scroll bar."""
+
+    GUTTER = 4  # `padding: 0 1` in app.tcss and the vertical scroll bar of 2, always shown
+    DEFAULT_CSS = "HelpText { overflow-y: scroll; overflow-x: hidden; }"
+
+    def __init__(self, current: type | None, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.current = current
+        self.lines: tuple[Strip, ...] = ()
+
+    def on_resize(self) -> None:
+        width = self.scrollable_content_region.width
+        if width > 0:
+            self.lines = help_lines(self.current, width, self.app.console)
+            self.virtual_size = Size(width, len(self.lines))
+            self.refresh()
+
+    def render_line(self, y: int) -> Strip:
+        index, width = self.scroll_offset.y + y, self.scrollable_content_region.width
+        if index >= len(self.lines):
+            return Strip.blank(width, self.rich_style)
+        return self.lines[index].crop_extend(0, width, self.rich_style).apply_style(self.rich_style)
 
 
 class HelpScreen(Screen[None]):
@@ -156,13 +178,11 @@ class HelpScreen(Screen[None]):
         from app.tui.widgets.titlebar import TitleBar
 
         yield TitleBar()
-        yield RichLog(id="help-scroll", wrap=True, auto_scroll=False)
+        yield HelpText(self.current, id="help-scroll")
         yield KeysFooter()
 
     def on_mount(self) -> None:
-        log = self.query_one("#help-scroll", RichLog)
-        log.write(help_renderable(self.current), scroll_end=False)
-        log.focus()
+        self.query_one(HelpText).focus()
 
     def action_scroll(self, step: int) -> None:
         scroll = self.query_one("#help-scroll")

@@ -99,7 +99,7 @@ class PlotView(Widget, can_focus=True):
         Binding("r", "toggle_panels", "Panels", id="plot.toggle_panels", show=False,
                 tooltip="Show the panels side by side or one at a time"),
         Binding("L", "toggle_legend", "Legend", id="plot.legend", show=False,
-                tooltip="Legend: automatic (hidden when small) → always → never"),
+                tooltip="Cycle the legend: automatic (hidden when small) → always → never"),
     ]
 
     class PointSelected(Message):
