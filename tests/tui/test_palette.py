@@ -54,6 +54,7 @@ def test_the_palette_lists_our_actions_first_and_narrows_as_one_types(study):
         assert titles(app)[0] == "Edit" and "Cursor up" not in titles(app)
         assert {"Save catalogue as…", "Open cycle…", "Theme"} <= set(titles(app))
         assert titles(app).count("Quit") == 1  # ours, not Textual's too
+        assert "Axis 2" in titles(app) and "Axis 3" not in titles(app)  # the study has 2 axes
         await type_text(pilot, "sav")
         assert await until(pilot, lambda: titles(app)[:1] == ["Save"])
         assert all("s" in t.lower() and "v" in t.lower() for t in titles(app))

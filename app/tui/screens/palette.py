@@ -46,14 +46,17 @@ class Command:
 
 
 def palette_commands(app: App, screen: Screen) -> list[Command]:
-    """The commands offered over `screen`, in the order the palette lists them before a search."""
+    """The commands offered over `screen`, in the order the palette lists them before a search
+    (the axis keys only for the axes the study's cycle has)."""
     seen: set[tuple[str, str]] = set()
     out = []
     rank = {app: 0, screen: 1}
+    session = getattr(app, "session", None)
+    missing = {f"axis({i})" for i in range(len(session.axis_names) if session else 9, 9)}
     ours = [a for a in screen.active_bindings.values() if a.binding.id is not None]
     for active in sorted(ours, key=lambda a: rank.get(a.node, 2)):
         b = active.binding
-        if not b.description or (b.action, b.description) in seen:
+        if not b.description or (b.action, b.description) in seen or b.action in missing:
             continue
         seen.add((b.action, b.description))
         out.append(Command(b.description,
