@@ -32,7 +32,7 @@ def envelope(tau: np.ndarray, alpha: np.ndarray) -> Envelope:
     alpha = np.asarray(alpha, dtype=float)
     if tau.size == 0:
         return Envelope(np.zeros(1), np.zeros(1), np.zeros(0))
-    a, b = _undominated(np.concatenate((tau, -tau)), np.concatenate((alpha, -alpha)))
+    a, b = _undominated(tau, alpha)
     order = np.lexsort((a, b))  # by slope, then intercept
     a, b = a[order], b[order]
     last = np.ones(a.size, dtype=bool)
@@ -69,27 +69,35 @@ def envelope(tau: np.ndarray, alpha: np.ndarray) -> Envelope:
     return _envelope_of_chain(np.array(hull_a), np.array(hull_b))
 
 
-#: Lines on top somewhere whose lower-left quadrants `_undominated` clears; and the smallest
-#: number of lines worth it (below, the sort is quicker than the clearing).
-PIVOTS = 8
+#: Slope bins of `_undominated`, and the smallest number of lines worth it (below, the sort that
+#: follows is quicker than the binning).
+BINS = 4096
 MANY_LINES = 20_000
 
 
-def _undominated(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The lines (a, b) without those that another line is nowhere below (a_j ≥ a_i and
-    b_j ≥ b_i), found against a few lines of the envelope (each on top at some s ≥ 0). Only
-    comparisons: the lines the envelope keeps are all still there, and the sort that follows
-    has thousands of lines, not the millions of a long cycle."""
-    if a.size < MANY_LINES:
-        return a, b
-    scale = np.abs(a).max() / max(float(np.abs(b).max()), np.finfo(float).tiny)
-    pivots = {int(np.argmax(a)), int(np.argmax(b))}
-    pivots |= {int(np.argmax(a + b * s)) for s in scale * np.geomspace(1e-3, 1e3, PIVOTS - 2)}
-    out = np.zeros(a.size, dtype=bool)
-    for j in pivots:
-        out |= (a <= a[j]) & (b <= b[j])
-    out[list(pivots)] = False
-    return a[~out], b[~out]
+def _undominated(tau: np.ndarray, alpha: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The lines ±(τ_i, α_i) without most of those another line of the same sign is nowhere
+    below (a_j ≥ a_i and b_j > b_i): with the slopes binned (the bin order is the slopes'
+    order), a line of sign + goes when a line in a higher bin starts at least as high, one of
+    sign − (lines −(τ, α)) when a line in a lower bin starts at most as high. Only
+    comparisons: every line the envelope keeps is still there, and the sort that follows has
+    tens of lines, not the millions of a long cycle. One pass over the samples, no copy of them."""
+    if tau.size < MANY_LINES:
+        return np.concatenate((tau, -tau)), np.concatenate((alpha, -alpha))
+    lo, hi = float(alpha.min()), float(alpha.max())
+    if not hi > lo:  # one slope: the highest and the lowest intercepts are all that count
+        return np.array([tau.max(), -tau.min()]), np.array([lo, -lo])
+    k = (alpha - lo) * (BINS / (hi - lo))
+    k = k.astype(np.int64)
+    np.minimum(k, BINS - 1, out=k)
+    top, bottom = np.full(BINS + 1, -np.inf), np.full(BINS + 1, np.inf)
+    np.maximum.at(top, k, tau)
+    np.minimum.at(bottom[1:], k, tau)
+    above = np.maximum.accumulate(top[::-1])[::-1][1:]  # highest start in the bins above
+    below = np.minimum.accumulate(bottom)[:-1]  # lowest start in the bins below
+    plus, minus = tau > above[k], tau < below[k]
+    return (np.concatenate((tau[plus], -tau[minus])),
+            np.concatenate((alpha[plus], -alpha[minus])))
 
 
 #: Passes of `_drop_dominated` before the exact loop takes over (each pass is a few array

@@ -76,3 +76,54 @@ def test_points_handed_over_in_order_give_the_same_values():
     rows = np.argsort(inertia, kind="stable")
     assert at_points(curve, s, rows).tobytes() == curve(s).tobytes()
     assert at_points(curve, s.T.copy(), np.arange(60)).tobytes() == curve(s.T).tobytes()
+
+
+def long_cycle_lines(kind: str, n: int, rng) -> tuple[np.ndarray, np.ndarray]:
+    """(τ, α) of n samples: a recorded-like motion (cycloidal moves, noise), random points, ties,
+    one slope, or points on one line through the origin (pure inertia)."""
+    if kind == "motion":
+        t = np.linspace(0, 40, n)
+        alpha = np.sin(2 * np.pi * t) * (1 + 0.3 * np.sin(0.7 * t)) * 300
+        return 0.002 * alpha + 0.4 * np.cos(0.3 * t) + rng.normal(0, 0.01, n), alpha
+    tau, alpha = rng.normal(size=n) * 3, rng.normal(size=n) * 50
+    if kind == "ties":
+        return np.round(tau), np.round(alpha / 10)
+    if kind == "one slope":
+        return tau, np.full(n, 4.0)
+    if kind == "inertia":
+        return 0.02 * alpha, alpha
+    return tau, alpha
+
+
+@pytest.mark.parametrize("kind", ["motion", "random", "ties", "one slope", "inertia"])
+def test_the_prefilter_of_many_lines_keeps_the_envelope_bit_for_bit(kind, monkeypatch):
+    """E1 on a long cycle: the binned prefilter drops only lines another one is nowhere below,
+    so the envelope is the one built from every line, and the maximum over the points."""
+    from app.engine import envelope as module
+
+    rng = np.random.default_rng(7)
+    tau, alpha = long_cycle_lines(kind, 3 * module.MANY_LINES, rng)
+    filtered = envelope(tau, alpha)
+    monkeypatch.setattr(module, "MANY_LINES", 10 ** 12)  # every line to the sort
+    whole = envelope(tau, alpha)
+    for field in ("a", "b", "breaks"):
+        assert getattr(filtered, field).tobytes() == getattr(whole, field).tobytes()
+    s = np.concatenate(([0.0], np.logspace(-6, 3, 50), filtered.breaks))
+    brute = np.array([np.max(np.abs(tau + alpha * x)) for x in s])
+    np.testing.assert_allclose(filtered(s), brute, rtol=1e-12)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_every_line_the_prefilter_drops_is_nowhere_above_a_kept_one(seed, monkeypatch):
+    from app.engine import envelope as module
+
+    monkeypatch.setattr(module, "MANY_LINES", 1)
+    monkeypatch.setattr(module, "BINS", 16)  # a few bins: many lines share one
+    rng = np.random.default_rng(200 + seed)
+    tau, alpha = rng.normal(size=400), np.round(rng.normal(size=400), 1 if seed % 2 else 3)
+    a, b = module._undominated(tau, alpha)
+    lines = set(zip(np.concatenate((tau, -tau)).tolist(), np.concatenate((alpha, -alpha)).tolist()))
+    kept = set(zip(a.tolist(), b.tolist()))
+    assert kept <= lines and len(kept) < len(lines)
+    for ai, bi in lines - kept:
+        assert any(aj >= ai and bj > bi for aj, bj in kept), (ai, bi)
