@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any, Callable, Iterable
 
 import numpy as np
@@ -70,7 +69,7 @@ def pair_order(table: PairTable, feasible_only: bool = False, sort: str = "margi
     ties keep the catalogue order (PDS, then transmission). With `limit` > 0 only the first
     `limit` of that order, found without sorting the rest (a table shows 20 of 600,000)."""
     p, t = np.nonzero(table.feasible if feasible_only else np.ones_like(table.feasible))
-    flat = _flat_index(table, p, t)
+    flat = flat_index(table, p, t)
 
     def pairs(values: np.ndarray) -> np.ndarray:
         return values.reshape(-1).take(flat)
@@ -122,7 +121,7 @@ def limiting_codes(margins: list[np.ndarray]) -> np.ndarray:
 
 def limiting_keys(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
     """`table.limiting` of many pairs at once: the key of each pair's smallest margin."""
-    flat = _flat_index(table, p, t)
+    flat = flat_index(table, p, t)
     margins = [getattr(table, k).reshape(-1).take(flat) for k in MARGIN_KEYS]
     return np.asarray(MARGIN_KEYS)[limiting_codes(margins)]
 
@@ -132,35 +131,7 @@ STREAM_KEYS = ("axis", "pds", "transmission", "ratio", "ideal", *PAIR_VALUES, *M
                "matchable", "feasible", "feasible_exact", "worst", "limiting")
 
 
-@dataclass(frozen=True)
-class Labels:
-    """A text column of many pairs as an index per pair into a few texts (ids, margin keys):
-    a writer expands it at its own speed, not Python's one object per pair."""
-
-    texts: tuple[str, ...]
-    codes: np.ndarray
-
-    def values(self) -> np.ndarray:
-        """The column as Python strings, one per pair."""
-        return np.asarray(self.texts, dtype=object)[self.codes]
-
-
-def pair_columns(table: PairTable, p: np.ndarray, t: np.ndarray) -> dict[str, np.ndarray | Labels]:
-    """The pairs (p, t) of one table as columns keyed by `STREAM_KEYS`: what `pair_document`
-    gives of each pair but its reasons, for many pairs at once; the text columns as `Labels`."""
-    flat = _flat_index(table, p, t)
-    cols: dict[str, np.ndarray | Labels] = {
-        "axis": Labels((table.axis,), np.zeros(len(p), dtype=np.intp)),
-        "pds": Labels(table.pds_ids, p), "transmission": Labels(table.transmission_ids, t),
-        "ratio": table.ratio[t], "ideal": np.full(len(p), table.ideal)}
-    cols.update({k: getattr(table, k).reshape(-1).take(flat)
-                 for k in (*PAIR_VALUES, *MARGIN_KEYS, "matchable", "feasible", "feasible_exact",
-                           "worst")})
-    cols["limiting"] = Labels(MARGIN_KEYS, limiting_codes([cols[k] for k in MARGIN_KEYS]))
-    return cols
-
-
-def _flat_index(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
+def flat_index(table: PairTable, p: np.ndarray, t: np.ndarray) -> np.ndarray:
     """The pairs (p, t) as indices into a (P, T) array read flat (one `take`, not a 2-D fancy
     index, per column)."""
     return np.asarray(p, dtype=np.intp) * len(table.transmission_ids) + t
