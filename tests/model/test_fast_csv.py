@@ -105,3 +105,13 @@ def test_every_value_reads_as_pythons_float(tmp_path):
 def test_small_files_take_the_per_line_reader(tmp_path, monkeypatch):
     monkeypatch.setattr(fast_csv, "FAST_READ_BYTES", 1 << 20)
     assert fast_csv.read_plain_table(write(tmp_path, PLAIN["plain"]), lambda *a: None) is None
+
+
+@pytest.mark.parametrize("name", ["plain", "no final newline", "blank lines at the end"])
+def test_records_longer_than_a_piece(tmp_path, monkeypatch, name):
+    """Pieces of 20 bytes: the header fits in the first, most later ones hold no line end, so a
+    record spans several and a piece ends only where a chunk holds one."""
+    monkeypatch.setattr(fast_csv, "SCAN_CHUNK", 20)
+    path = write(tmp_path, PLAIN[name])
+    assert fast_csv.read_plain_table(path, lambda line, names: None) is not None
+    assert same(fast(path), per_line(path))
