@@ -8,6 +8,14 @@ loaded once in this process. Each target is printed with whether it is met. The 
 is printed first: with other work on the cores every wall time is longer than on an idle
 machine, while the CPU time tells what the command itself spent.
 
+A stream's rate (`size --format jsonl|csv`) is its pairs over the whole command's wall time, as
+the issue's "end to end": Python's start, the imports, reading the catalogue, sizing, and
+writing every line to a file. Beside it, for information only, the rate past the same
+catalogue's `size` run, which does all of that but print its tables instead of the stream.
+
+With `--keep DIR` the inputs are written there once and read again by later runs (a changed
+generator needs an empty DIR).
+
     .venv/bin/python benchmarks/scale.py [--keep DIR] [--only NAME ...]
 """
 
@@ -122,6 +130,12 @@ def write_long_cycle(path: Path, seconds: float = 3600.0, rate: float = 1000.0) 
         frame.write_csv(f)
 
 
+def fresh(path: Path, keep: Path | None) -> bool:
+    """Whether to write the input at `path`: always, but for one kept (`--keep`) by an earlier
+    run."""
+    return keep is None or not path.exists()
+
+
 def engine_seconds(cycle_path: Path, catalog_path: Path) -> float:
     """`size_study` alone on inputs loaded beforehand, the catalogue's transmissions as `size`
     evaluates them: best of two."""
@@ -149,13 +163,17 @@ def row(name: str, result: Run, engine: float, targets: list[tuple[str, float, f
         print(f"{'':<48}target {text}")
 
 
-def stream_row(fmt: str, cycle: str, catalog: Path, pairs: int, engine: float, work: Path) -> None:
-    """`size --format FMT`: every pair streamed, its rate end to end and its peak memory."""
+def stream_row(fmt: str, cycle: str, catalog: Path, pairs: int, engine: float, work: Path,
+               text: Run) -> None:
+    """`size --format FMT`: every pair streamed, its rate end to end and its peak memory; and,
+    for information, its rate past `text`, the same catalogue's `size` run."""
     r = run(["size", "--format", fmt, "--cycle", cycle, "--catalog", str(catalog)], work)
     rate = pairs / r.seconds
+    past = (f"{pairs / (r.seconds - text.seconds):,.0f} pairs/s" if r.seconds > text.seconds
+            else "n/a")
     row(f"  same: size --format {fmt} ({pairs:,} pairs)", r, engine,
         [("pairs/s end to end", rate, -200_000), ("peak MB", r.peak / MB, 500)],
-        f"  {rate:,.0f} pairs/s, {r.out_bytes / MB:.0f} MB out")
+        f"  {rate:,.0f} pairs/s, {r.out_bytes / MB:.0f} MB out; past the text run {past}")
 
 
 def main() -> None:
@@ -175,19 +193,22 @@ def main() -> None:
         cycle = str(DEFAULT_CYCLE)
         if "wide" in only:
             wide = work / "wide-10000x20.yaml"
-            write_catalog(wide, 10_000, 20, 1)
+            if fresh(wide, args.keep):
+                write_catalog(wide, 10_000, 20, 1)
             engine = engine_seconds(DEFAULT_CYCLE, wide)
             pairs = 10_000 * 20 * 3
-            r = run(["size", "--cycle", cycle, "--catalog", str(wide)], work)
-            row("10,000 PDS x 20 tr x 3 axes: size", r, engine, [("time s", r.seconds, 2.0)])
+            text = run(["size", "--cycle", cycle, "--catalog", str(wide)], work)
+            row("10,000 PDS x 20 tr x 3 axes: size", text, engine,
+                [("time s", text.seconds, 2.0)])
             r = run(["size", "--json", "--cycle", cycle, "--catalog", str(wide)], work)
             row("  same: size --json (--limit 20)", r, engine, [("time s", r.seconds, 2.0)],
                 f"  {r.out_bytes / MB:.1f} MB out")
             for fmt in ("jsonl", "csv"):
-                stream_row(fmt, cycle, wide, pairs, engine, work)
+                stream_row(fmt, cycle, wide, pairs, engine, work, text)
         if "many" in only:
             many = work / "issue-9990x10.yaml"
-            write_catalog(many, 9_990, 10, 2)
+            if fresh(many, args.keep):
+                write_catalog(many, 9_990, 10, 2)
             engine = engine_seconds(DEFAULT_CYCLE, many)
             r = run(["size", "--cycle", cycle, "--catalog", str(many)], work)
             row("9,990 PDS x 10 tr (issue: 41 s): size", r, engine, [("time s", r.seconds, 2.0)])
@@ -197,18 +218,21 @@ def main() -> None:
                 [("time s", r.seconds, 2.0)], f"  {r.out_bytes / MB:.2f} MB out")
         if "deep" in only:
             deep = work / "deep-100x9900.yaml"
-            write_catalog(deep, 100, 9_900, 3)
+            if fresh(deep, args.keep):
+                write_catalog(deep, 100, 9_900, 3)
             engine = engine_seconds(DEFAULT_CYCLE, deep)
             pairs = 100 * 9_900 * 3
-            r = run(["size", "--cycle", cycle, "--catalog", str(deep)], work)
-            row("100 PDS x 9,900 tr (issue: 31 s): size", r, engine, [("time s", r.seconds, 2.0)])
+            text = run(["size", "--cycle", cycle, "--catalog", str(deep)], work)
+            row("100 PDS x 9,900 tr (issue: 31 s): size", text, engine,
+                [("time s", text.seconds, 2.0)])
             r = run(["size", "--json", "--cycle", cycle, "--catalog", str(deep)], work)
             row("  same: size --json (issue: killed at 600 s)", r, engine,
                 [("time s", r.seconds, 2.0)], f"  {r.out_bytes / MB:.2f} MB out")
-            stream_row("jsonl", cycle, deep, pairs, engine, work)
+            stream_row("jsonl", cycle, deep, pairs, engine, work, text)
         if "long" in only:
             long_cycle = work / "hour-1khz.csv"
-            write_long_cycle(long_cycle)
+            if fresh(long_cycle, args.keep):
+                write_long_cycle(long_cycle)
             engine = engine_seconds(long_cycle, DEFAULT_CATALOG)
             r = run(["size", "--cycle", str(long_cycle)], work)
             row(f"1 h at 1 kHz, {long_cycle.stat().st_size / MB:.0f} MB (issue: 31 s): size", r,
