@@ -56,6 +56,7 @@ def run(args: argparse.Namespace) -> int:
 
     created = dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     doc = report_document(sizing, inputs, selections, created)
+    del sizing  # the cycle's samples (an hour: ~170 MB) are not drawn from, only the document
     pages = write_report(doc, args.output)
     print(f"wrote {args.output} ({pages} pages)")
     return 0

@@ -13,6 +13,7 @@ import io
 import math
 import os
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -89,10 +90,14 @@ class LoadCycle:
                 return a
         raise KeyError(name)
 
-    @property
+    @cached_property
     def weights(self) -> np.ndarray:
-        """Trapezoidal weights over the closed period: ∫ f dt ≈ Σ w_i f_i (§2, real time stamps)."""
-        return trapezoid_weights(self.t, self.period)
+        """Trapezoidal weights over the closed period: ∫ f dt ≈ Σ w_i f_i (§2, real time stamps);
+        made once (read-only): an hour of samples asked for them again by each figure and check
+        allocated ~90 MB each time."""
+        w = trapezoid_weights(self.t, self.period)
+        w.flags.writeable = False
+        return w
 
 
 def trapezoid_weights(t: np.ndarray, period: float) -> np.ndarray:
