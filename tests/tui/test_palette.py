@@ -114,4 +114,7 @@ def test_the_palette_fits_a_small_terminal(study):
         assert hits.region.bottom <= 20 and len(hits.render().plain.splitlines()) == 2 * hits.rows
         assert all(len(line) <= hits.content_size.width
                    for line in hits.render().plain.splitlines())
+        await pilot.resize_terminal(60, 30)
+        assert await until(pilot, lambda: hits.rows == (30 - 7) // 2
+                           and hits.region.height == 2 * hits.rows)
     drive(study, scenario, size=(60, 20))

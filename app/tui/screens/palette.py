@@ -100,6 +100,12 @@ class HitList(Widget):
             self.top = min(max(self.top, self.cursor - self.rows + 1), self.cursor)
             self.refresh()
 
+    def fit(self, rows: int) -> None:
+        """Show `rows` commands at most, the highlighted one still in view."""
+        self.rows = rows
+        self.move(0)
+        self.refresh(layout=True)
+
     @property
     def chosen(self) -> Command | None:
         return self.hits[self.cursor][1] if self.hits else None
@@ -159,8 +165,7 @@ class PaletteScreen(Modal[None]):
 
     def fit_rows(self) -> None:
         """As many two-line rows as fit under the margin, the input and its border."""
-        self.hit_list.rows = max(1, (self.size.height - 3 - 3 - 1) // 2)
-        self.hit_list.move(0)
+        self.hit_list.fit(max(1, (self.size.height - 3 - 3 - 1) // 2))
 
     def on_input_changed(self, event: Input.Changed) -> None:
         query = event.value.strip()
