@@ -137,17 +137,24 @@ class PairTable(Spliceable):
     def _need_and_limit(self, key: str, p: int, t: int) -> tuple[float, float]:
         """What a pair needs and what it is allowed, in the units of `REASONS`."""
         t2max, t2n, n1max, n1n = self.limits[t]
-        omega_m_peak = self.row("omega_m_peak", p)[t]
-        return {
-            "m_v": lambda: (omega_m_peak * RPM, self.row("omega_max", p) * RPM),
-            "m_tau_rated": lambda: (self.row("tau_m_rms", p)[t], self.row("tau_rated", p)),
-            "m_tau_peak": lambda: (self.row("tau_m_peak", p)[t], self.row("tau_max", p)),
-            "m_tau_ube": lambda: (self.row("tau_m_ube", p)[t], self.row("tau_max", p)),
-            "m_t2max": lambda: (self.tau_out_peak[t], t2max),
-            "m_t2n": lambda: (self.tau_out_mean[t], t2n),
-            "m_n1max": lambda: (omega_m_peak * RPM, n1max * RPM),
-            "m_n1n": lambda: (self.omega_in_mean[t] * RPM, n1n * RPM),
-        }[key]()
+        match key:  # the PDS's figures read as its row alone (`row`: a spliced table builds none)
+            case "m_t2max":
+                return self.tau_out_peak[t], t2max
+            case "m_t2n":
+                return self.tau_out_mean[t], t2n
+            case "m_n1n":
+                return self.omega_in_mean[t] * RPM, n1n * RPM
+            case "m_n1max":
+                return self.row("omega_m_peak", p)[t] * RPM, n1max * RPM
+            case "m_v":
+                return self.row("omega_m_peak", p)[t] * RPM, self.row("omega_max", p) * RPM
+            case "m_tau_rated":
+                return self.row("tau_m_rms", p)[t], self.row("tau_rated", p)
+            case "m_tau_peak":
+                return self.row("tau_m_peak", p)[t], self.row("tau_max", p)
+            case "m_tau_ube":
+                return self.row("tau_m_ube", p)[t], self.row("tau_max", p)
+        raise KeyError(key)
 
     def reasons(self, p: int, t: int) -> tuple[str, ...]:
         """Why a pair fails, in words a user understands; empty when it is feasible. Reads the

@@ -75,3 +75,8 @@ async def scrolled_to_the_last_column(app, pilot) -> str:
     sheet.move_cursor(column=len(sheet.columns_spec) - 1)
     assert await until(pilot, lambda: "first rejection" in screen_text(app))
     return screen_text(app)
+
+
+def cells(segments) -> list[tuple[str, object]]:
+    """Each character of a line with its style, however the segments split the line."""
+    return [(ch, s.style) for s in segments for ch in s.text]

@@ -6,16 +6,11 @@ import asyncio
 import time
 
 import pytest
-from driving import drive, until
+from driving import cells, drive, until
 from rich.console import Console
 
 from app.tui.screens.help import HelpScreen, HelpText, help_lines, help_renderable
 from app.tui.screens.triage import TriageScreen
-
-
-def cells(segments) -> list[tuple[str, object]]:
-    """Each character with its style, however the segments split the line."""
-    return [(ch, s.style) for s in segments for ch in s.text]
 
 
 @pytest.mark.parametrize("size", [(60, 20), (80, 24), (160, 48)])

@@ -2,7 +2,7 @@
 draws: opens on our actions, narrows as one types, runs the one picked by Enter, ↓ or a click, and
 the sheet behind it is tinted cell for cell as Textual's own ModalScreen tints it."""
 
-from driving import drive, sheet_on, type_text, until
+from driving import cells, drive, sheet_on, type_text, until
 from textual.screen import ModalScreen
 
 from app.tui.screens.dialogs import ConfirmDialog
@@ -12,9 +12,9 @@ from app.tui.screens.palette import HitList, PaletteScreen
 from app.tui.screens.triage import TriageScreen
 
 
-def cells(strips) -> list[list[tuple[str, object]]]:
-    """Each screen cell as (character, style), whatever the segments it came in."""
-    return [[(ch, seg.style) for seg in strip for ch in seg.text] for strip in strips]
+def screen_cells(strips) -> list[list[tuple[str, object]]]:
+    """Each screen cell as (character, style), a list per line."""
+    return [cells(strip) for strip in strips]
 
 
 def titles(app) -> list[str]:
@@ -34,14 +34,14 @@ def test_the_backdrop_is_textuals_tint_cell_for_cell(study, monkeypatch):
             opened()
             assert await until(pilot, lambda: isinstance(app.screen, Modal))
             await pilot.pause()
-            ours = cells(app.screen._compositor.render_strips())
+            ours = screen_cells(app.screen._compositor.render_strips())
             monkeypatch.setattr(Modal, "render", ModalScreen.render)
             app.screen.refresh()
             await pilot.pause()
-            textuals = cells(app.screen._compositor.render_strips())
+            textuals = screen_cells(app.screen._compositor.render_strips())
             monkeypatch.undo()
             assert ours == textuals
-            under = cells(app.screen_stack[-2]._compositor.render_strips())
+            under = screen_cells(app.screen_stack[-2]._compositor.render_strips())
             assert ours[0][0][0] == under[0][0][0] and ours[0][0][1].bgcolor != under[0][0][1].bgcolor
             await pilot.press("escape")
             assert await until(pilot, lambda: isinstance(app.screen, TriageScreen))
